@@ -36,5 +36,6 @@ include(GoogleTest)
 
 add_subdirectory(golden)
 add_subdirectory(hls)
+add_subdirectory(rtl)
 add_subdirectory(tb)
 add_subdirectory(tests)

@@ -10,6 +10,14 @@
 
 namespace tva::hls {
 
+// Accuracy targets of the fixed-point allocator against the golden PSO (cost gap, percent), and
+// the margin the chosen word lengths (config.hpp FxConfig) keep below them: the word-length sweep
+// picks the smallest configuration whose median and p99 are both at least kWordLengthMargin times
+// below the targets, so that request sets other than the sweep's still meet them.
+inline constexpr double kFxTargetMedianPct = 1.0;
+inline constexpr double kFxTargetP99Pct = 3.0;
+inline constexpr double kWordLengthMargin = 10.0;
+
 struct FixedPointQuality {
   std::size_t instances = 0;
   double gap_median_pct = 0.0, gap_p99_pct = 0.0, gap_max_pct = 0.0, gap_min_pct = 0.0;

@@ -77,6 +77,7 @@ struct FxModelT {
   typename Cfg::MzT mzr;                  // Mz_ref [kNm]
   typename Cfg::InvSpeedT inv_v;
   typename Cfg::StatusT status;
+  typename Cfg::TorqueT sca[kWheels];     // SCA allocation (warm start of particle 2)
 };
 
 template <class Cfg>
@@ -91,6 +92,29 @@ constexpr T max_of() {
 }
 inline constexpr ac_fixed<1, 0, false> kHalf = from_raw<ac_fixed<1, 0, false>>(1);
 }  // namespace detail
+
+// SCA warm start (see config.hpp ScaGainT): computed beside the set-up, from the clamped Tt.
+template <class Cfg>
+void sca_allocation(const typename Cfg::TotalT& tt_c, const typename Cfg::MzRefT& mz_ref,
+                    typename Cfg::TorqueT out[kWheels]) {
+  using TorqueT = typename Cfg::TorqueT;
+  const typename Cfg::ScaDiffT dd = mz_ref * from_raw<typename Cfg::ScaGainT>(Cfg::sca_gain_raw);
+  const ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width, true> common =
+      tt_c * ac_fixed<1, -1, false>(0.25);
+  const auto te = from_raw<TorqueT>(Cfg::te_max_raw);
+  const auto room = te - (common < 0 ? decltype(common)(-common) : common);  // >= 0
+  const bool neg = dd < 0;
+  const typename Cfg::ScaDiffT mag_d = neg ? typename Cfg::ScaDiffT(-dd) : dd;
+  const typename Cfg::ScaDiffT mag = mag_d < room ? mag_d : typename Cfg::ScaDiffT(room);
+  [[maybe_unused]] SCA_WHEELS:
+  for (int i = 0; i < kWheels; ++i) {
+    TVA_HLS_PRAGMA(hls_unroll yes)
+    const bool up = (kWheelSide[i] > 0.0) != neg;
+    const ac_fixed<Cfg::ScaDiffT::width + 2, Cfg::ScaDiffT::i_width + 1, true> t = up ? common + mag : common - mag;
+    const TorqueT nte = -te;
+    out[i] = t > te ? te : (t < nte ? nte : TorqueT(t));
+  }
+}
 
 // ------------------------------------------------------------------ model set-up (per solve)
 template <class Cfg>
@@ -171,6 +195,7 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
     m.t_prev[i] = r.t_prev[i] > te ? te : (r.t_prev[i] < nte ? nte : r.t_prev[i]);
   }
   m.mzr = r.mz_ref * from_raw<typename C::InvScaleT>(C::inv_scale_raw);
+  sca_allocation<Cfg>(m.tt_c, r.mz_ref, m.sca);
   return m;
 }
 
@@ -328,7 +353,12 @@ class PsoMpcT {
   }
 
   Response run(const Request& req) {
-    const Model m = setup_model<Cfg>(req);
+    model_ = setup_model<Cfg>(req);
+    return swarm(model_);
+  }
+
+  // The swarm part of a solve on a set-up model (the RTL's swarm core has this interface).
+  Response swarm(const Model& m) {
     const auto tt = m.tt_c;
     const PosT lo = from_raw<PosT>(Cfg::pos_lo_raw), hi = from_raw<PosT>(Cfg::pos_hi_raw);
     const VelT vmax = from_raw<VelT>(Cfg::vmax_raw);
@@ -359,13 +389,11 @@ class PsoMpcT {
       for (int i = 0; i < kWheels; ++i) warm[0].t[j][i] = prev_.t[j + 1 < kHorizon ? j + 1 : kHorizon - 1][i];
     }
     // p = 1: t_prev held; p = 2: SCA held
-    TorqueT sca[kWheels];
-    sca_allocation(m, req.mz_ref, sca);
     [[maybe_unused]] WARM_HOLD:
     for (int j = 0; j < kHorizon; ++j) {
       for (int i = 0; i < kWheels; ++i) {
         warm[1].t[j][i] = m.t_prev[i];
-        warm[2].t[j][i] = sca[i];
+        warm[2].t[j][i] = m.sca[i];
       }
     }
     [[maybe_unused]] WARM_LOAD:
@@ -395,6 +423,8 @@ class PsoMpcT {
         first = false;
       }
     }
+    trace_g_[0] = g;
+    trace_fg_[0] = fg;
 
     // ---- iterations 1..I, synchronous gbest
     [[maybe_unused]] ITERATIONS:
@@ -434,6 +464,8 @@ class PsoMpcT {
           g = p;
         }
       }
+      trace_g_[it] = g;
+      trace_fg_[it] = fg;
     }
 
     prev_ = ub_[g];
@@ -449,30 +481,21 @@ class PsoMpcT {
   const Plan& last_plan() const { return prev_; }
   CostT last_cost() const { return last_cost_; }
   bool has_previous() const { return has_prev_; }
-
-  // SCA warm start (see config.hpp ScaGainT).
-  static void sca_allocation(const Model& m, const typename Cfg::MzRefT& mz_ref, TorqueT out[kWheels]) {
-    const typename Cfg::ScaDiffT dd = mz_ref * from_raw<typename Cfg::ScaGainT>(Cfg::sca_gain_raw);
-    const ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width, true> common =
-        m.tt_c * ac_fixed<1, -1, false>(0.25);
-    const auto te = from_raw<TorqueT>(Cfg::te_max_raw);
-    const auto room = te - (common < 0 ? decltype(common)(-common) : common);  // >= 0
-    const bool neg = dd < 0;
-    const typename Cfg::ScaDiffT mag_d = neg ? typename Cfg::ScaDiffT(-dd) : dd;
-    const typename Cfg::ScaDiffT mag = mag_d < room ? mag_d : typename Cfg::ScaDiffT(room);
-    for (int i = 0; i < kWheels; ++i) {
-      const bool up = (kWheelSide[i] > 0.0) != neg;
-      const ac_fixed<Cfg::ScaDiffT::width + 2, Cfg::ScaDiffT::i_width + 1, true> t = up ? common + mag : common - mag;
-      const TorqueT nte = -te;
-      out[i] = t > te ? te : (t < nte ? nte : TorqueT(t));
-    }
-  }
+  const Model& last_model() const { return model_; }  // set-up of the last run()
+  // Global best after iteration it (0 = the initial swarm .. I): particle index and cost; the
+  // RTL's trace port gives the same pair at the end of each iteration.
+  int trace_gbest(int it) const { return trace_g_[it]; }
+  CostT trace_gbest_cost(int it) const { return trace_fg_[it]; }
+  const Xoshiro128pp& lane(int d) const { return lanes_[d]; }
 
  private:
   Xoshiro128pp lanes_[D];
   Plan prev_{};
   bool has_prev_ = false;
   CostT last_cost_ = 0;
+  Model model_{};
+  int trace_g_[Cfg::iterations + 1] = {};
+  CostT trace_fg_[Cfg::iterations + 1] = {};
   // Swarm memories (block RAMs in hardware).
   PosT x_[P][D];
   VelT v_[P][D];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "alloc/csim_allocator.hpp"
+#include "alloc/csim_quality.hpp"
 #include "alloc/mpc_allocators.hpp"
 #include "alloc/quality.hpp"
 #include "closed_loop.hpp"
@@ -101,8 +102,8 @@ TEST(FxPso, CostGapToGoldenPso) {
   std::printf("[fx_pso] all              %5zu requests: gap median %.4f %%  p99 %.4f %%  min %.4f %%  max %.4f %%\n",
               gaps.size(), med, p99, *std::min_element(gaps.begin(), gaps.end()),
               *std::max_element(gaps.begin(), gaps.end()));
-  EXPECT_LE(med, 1.0);
-  EXPECT_LE(p99, 3.0);
+  EXPECT_LE(med, kFxTargetMedianPct);
+  EXPECT_LE(p99, kFxTargetP99Pct);
 }
 
 TEST(FxPso, Deterministic) {

@@ -20,6 +20,7 @@
 #include "alloc/allocator.hpp"
 #include "alloc/config.hpp"
 #include "alloc/csim_allocator.hpp"
+#include "alloc/csim_quality.hpp"
 #include "alloc/mpc_allocators.hpp"
 #include "alloc/mpc_model.hpp"
 #include "alloc/quality.hpp"
@@ -32,23 +33,26 @@
 namespace tva {
 namespace {
 
-// Acceptance targets of the fixed-point allocator against the golden PSO.
-constexpr double kTargetMedianPct = 1.0;
-constexpr double kTargetP99Pct = 3.0;
+// Acceptance targets of the fixed-point allocator against the golden PSO, and the margin the
+// chosen word lengths keep (hls/alloc/csim_quality.hpp).
+constexpr double kTargetMedianPct = hls::kFxTargetMedianPct;
+constexpr double kTargetP99Pct = hls::kFxTargetP99Pct;
+constexpr double kMargin = hls::kWordLengthMargin;
 
 // Default request set: both paper scenarios recorded in closed loop with mpc_golden, the first
 // kDefaultPerScenario requests of each (3,000 in all).
 constexpr const char* kDefaultScenarios[] = {"dlc_mu0.8_80kmh", "dlc_mu0.3_60kmh"};
 constexpr std::size_t kDefaultPerScenario = 1500;
 
-// The sweep. The chosen configuration (FxConfig = slip 20, coef 18) is one of the points; slip
-// fraction bits vary at the chosen coefficient width down to where the p99 target is missed, and
-// two narrower coefficient widths are each measured at two slip fractions (one line per
-// coefficient width in the plot).
+// The sweep. The chosen configuration (FxConfig) is one of the points; slip fraction bits vary
+// one by one at coefficient width 18 (one Stratix III 18x18 operand) from where the p99 target
+// is missed to well past the margin, and narrower coefficient widths are measured at two slip
+// fractions each (one line per coefficient width in the plot).
 template <int S, int C>
 using Cfg = hls::FxConfigT<S, C>;
-using kSweep = std::tuple<Cfg<12, 18>, Cfg<14, 18>, Cfg<16, 18>, Cfg<18, 18>, Cfg<20, 18>,
-                          Cfg<22, 18>, Cfg<14, 14>, Cfg<20, 14>, Cfg<14, 10>, Cfg<20, 10>>;
+using kSweep = std::tuple<Cfg<12, 18>, Cfg<13, 18>, Cfg<14, 18>, Cfg<15, 18>, Cfg<16, 18>,
+                          Cfg<17, 18>, Cfg<18, 18>, Cfg<20, 18>, Cfg<16, 14>, Cfg<18, 14>,
+                          Cfg<14, 10>, Cfg<18, 10>>;
 
 struct Row {
   int slip_frac = 0, coef_width = 0;
@@ -57,8 +61,9 @@ struct Row {
   double median = 0, p99 = 0, max = 0, min = 0, max_sum_err = 0;
   double seconds = 0;
   bool meets() const { return median <= kTargetMedianPct && p99 <= kTargetP99Pct; }
-  // Size measure for "smallest": bits of the stored slip state plus bits of a coefficient.
-  int bits() const { return (5 + slip_frac) + coef_width; }
+  bool meets_with_margin() const {
+    return median <= kTargetMedianPct / kMargin && p99 <= kTargetP99Pct / kMargin;
+  }
 };
 
 // Golden PSO cost of every request, each sequence through a fresh mpc_golden in order.
@@ -158,12 +163,12 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
   std::ofstream os(path);
   if (!os) throw std::runtime_error("cannot write " + path);
   os << "slip_frac_bits,coef_width,chosen,requests,gap_median_pct,gap_p99_pct,gap_max_pct,"
-        "gap_min_pct,max_sum_error_nm,meets_targets,seconds\n";
+        "gap_min_pct,max_sum_error_nm,meets_targets,meets_with_margin,seconds\n";
   char buf[512];
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "%d,%d,%d,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.1f\n", r.slip_frac,
+    std::snprintf(buf, sizeof buf, "%d,%d,%d,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%.1f\n", r.slip_frac,
                   r.coef_width, r.chosen ? 1 : 0, r.n, r.median, r.p99, r.max, r.min,
-                  r.max_sum_err, r.meets() ? 1 : 0, r.seconds);
+                  r.max_sum_err, r.meets() ? 1 : 0, r.meets_with_margin() ? 1 : 0, r.seconds);
     os << buf;
   }
   if (!os) throw std::runtime_error("error writing " + path);
@@ -183,36 +188,63 @@ void write_md(const std::string& path, const std::vector<Row>& rows, const std::
   for (const Row& r : rows) {
     std::snprintf(buf, sizeof buf, "| %d%s | %d | %.4f | %.4f | %.3f | %.2e | %s |\n",
                   r.slip_frac, r.chosen ? " (chosen)" : "", r.coef_width, r.median, r.p99, r.max,
-                  r.max_sum_err, r.meets() ? "met" : "MISSED");
+                  r.max_sum_err,
+                  r.meets_with_margin() ? "met, margin" : (r.meets() ? "met" : "MISSED"));
     os << buf;
   }
   os << "\n";
-  // Smallest = fewest bits of slip state + coefficient; ties broken by the lower p99.
-  const Row* best = nullptr;
-  for (const Row& r : rows) {
-    if (!r.meets()) continue;
-    if (!best || r.bits() < best->bits() || (r.bits() == best->bits() && r.p99 < best->p99))
-      best = &r;
+  // "Smallest" on Stratix III: fewest bits of the slip state first (the evaluator's widest
+  // datapath: its 24 state products, 12 Mz products and 12 dead-zone squares grow with it);
+  // then fewest 18-bit multiplier operands per coefficient (a coefficient of up to 18 bits costs
+  // the same 18x18 block as a narrower one); then the lower p99.
+  auto smaller = [](const Row& a, const Row& b) {
+    const int sa = 5 + a.slip_frac, sb = 5 + b.slip_frac;
+    if (sa != sb) return sa < sb;
+    const int ma = (a.coef_width + 17) / 18, mb = (b.coef_width + 17) / 18;
+    if (ma != mb) return ma < mb;
+    return a.p99 < b.p99;
+  };
+  auto smallest = [&](bool with_margin) {
+    const Row* best = nullptr;
+    for (const Row& r : rows) {
+      if (!(with_margin ? r.meets_with_margin() : r.meets())) continue;
+      if (!best || smaller(r, *best)) best = &r;
+    }
+    return best;
+  };
+  for (const bool with_margin : {false, true}) {
+    const Row* best = smallest(with_margin);
+    const std::string what =
+        with_margin ? "the targets with margin x" + std::to_string(static_cast<int>(kMargin)) +
+                          " (median <= " + std::to_string(kTargetMedianPct / kMargin).substr(0, 4) +
+                          " %, p99 <= " + std::to_string(kTargetP99Pct / kMargin).substr(0, 4) + " %)"
+                    : std::string("the targets");
+    if (best) {
+      std::snprintf(buf, sizeof buf,
+                    "Smallest configuration meeting %s (fewest slip-state bits, then 18-bit operands per coefficient, then lowest p99): "
+                    "slip_frac %d, coef_width %d (%d + %d bits), median %.4f %%, p99 %.4f %%.\n\n",
+                    what.c_str(), best->slip_frac, best->coef_width, 5 + best->slip_frac,
+                    best->coef_width, best->median, best->p99);
+      os << buf;
+    } else {
+      os << "No configuration of the sweep meets " << what << ".\n\n";
+    }
   }
-  if (best) {
-    std::snprintf(buf, sizeof buf,
-                  "Smallest configuration meeting the targets (fewest slip-state + coefficient "
-                  "bits): slip_frac %d, coef_width %d (%d + %d bits), median %.4f %%, p99 %.4f %%.\n",
-                  best->slip_frac, best->coef_width, 5 + best->slip_frac, best->coef_width,
-                  best->median, best->p99);
-    os << buf;
-  } else {
-    os << "No configuration of the sweep meets the targets.\n";
-  }
+  const Row* pick = smallest(true);
   for (const Row& r : rows) {
     if (!r.chosen) continue;
     std::snprintf(buf, sizeof buf,
-                  "\nChosen configuration (FxConfig): slip_frac %d, coef_width %d: median %.4f %% "
-                  "against %.0f %% (margin x%.0f), p99 %.4f %% against %.0f %% (margin x%.1f); %s.\n",
+                  "Chosen configuration (FxConfig): slip_frac %d, coef_width %d: median %.4f %% "
+                  "against %.0f %% (x%.0f below), p99 %.4f %% against %.0f %% (x%.1f below); %s; "
+                  "%s.\n",
                   r.slip_frac, r.coef_width, r.median, kTargetMedianPct,
                   kTargetMedianPct / std::max(std::abs(r.median), 1e-9), r.p99, kTargetP99Pct,
                   kTargetP99Pct / std::max(std::abs(r.p99), 1e-9),
-                  r.meets() ? "meets the targets" : "MISSES the targets");
+                  r.meets_with_margin() ? "meets the targets with the margin"
+                                        : (r.meets() ? "meets the targets WITHOUT the margin"
+                                                     : "MISSES the targets"),
+                  pick == &r ? "it is the smallest such configuration of the sweep"
+                             : "it is NOT the smallest configuration meeting them with the margin");
     os << buf;
   }
   if (!os) throw std::runtime_error("error writing " + path);
