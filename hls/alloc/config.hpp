@@ -230,6 +230,7 @@ struct FxConfigT {
   static constexpr long long ats_c1_raw = cfg::raw_of<ATsC1T>(ats_c1);
   static constexpr long long ats_c2_raw = cfg::raw_of<ATsC2T>(ats_c2);
   using YT = ac_fixed<28, 11, false, AC_RND, AC_SAT>;        // y = a Ts, below 2048
+  using PhiWideT = ac_fixed<26, 2, false, AC_RND, AC_SAT>;   // exp(-y) before PhiT
   static_assert(ats_c1 + ats_c2 * (cfg::pow2(KappaT::i_width - 1) + 1.0) <
                 cfg::pow2(YT::i_width) / cfg::pow2(CkT::i_width));
   // Gamma = b Ts (1 - Phi) / y; for y < 2^small_y_log2 the series 1 - y/2 + y^2/6 - y^3/24

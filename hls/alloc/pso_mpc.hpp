@@ -157,8 +157,7 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
     // a Ts = (Ts Re^2/J + Ts (4/M)(kappa + 1)) Ck / V   eq. (15a)
     const typename C::ATsCoefT coef = c1 + c2 * (r.kappa[i] + one);
     const typename C::YT y = coef * m.ck[i] * m.inv_v;
-    using PhiWideT = ac_fixed<26, 2, false, AC_RND, AC_SAT>;
-    const PhiWideT phi = fxm::exp_neg<PhiWideT>(y);
+    const typename C::PhiWideT phi = fxm::exp_neg<typename C::PhiWideT>(y);
     m.phi[i] = phi;
     // Gamma = b Ts (1 - Phi) / (a Ts)
     typename C::GRatioT g;

@@ -88,6 +88,7 @@ void emit_config(SvEmitter& e) {
   e.raw("ATsC1Raw", C::ATsC1T::width, C::ats_c1_raw);
   e.raw("ATsC2Raw", C::ATsC2T::width, C::ats_c2_raw);
   e.fixed_type<C::YT>("Y", "y = a Ts");
+  e.fixed_type<C::PhiWideT>("PhiWide", "exp(-y) before PhiT");
   e.int_param("SmallYLog2", C::small_y_log2, "series for y < 2^SmallYLog2");
   e.fixed_type<C::InvYT>("InvY");
   e.fixed_type<C::GRatioT>("GRatio", "(1 - Phi) / y");
