@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The main job: set-up, build, both scenarios with every allocator, the allocator-quality
 # evaluation, the solve-time benchmark, and the report under build/report/ (report.md,
-# report.json, bench_alloc.json, PNG plots).
+# report.json, bench_alloc.json, PNG plots) and the word-length sweep of the fixed-point
+# allocator (about 6 minutes; TVA_SWEEP=0 leaves it out).
 #   scripts/run.sh [--help] [extra arguments passed to tva_report]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-case "${1:-}" in -h|--help) sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 source "$ROOT/scripts/common.sh"
 
 bash "$ROOT/scripts/setup.sh"
@@ -21,4 +22,9 @@ mkdir -p "$OUT"
   --benchmark_out="$OUT/bench_alloc.json" --benchmark_out_format=json
 /usr/bin/python3 "$ROOT/scripts/merge_bench.py" --report "$OUT"
 /usr/bin/python3 "$ROOT/scripts/plot_report.py" --report "$OUT"
+if [ "${TVA_SWEEP:-1}" != 0 ]; then
+  "$ROOT/build/hls/alloc/tools/tva_wordlength_sweep" --out "$OUT/sweep"
+  /usr/bin/python3 "$ROOT/hls/alloc/tools/plot_sweep.py" --dir "$OUT/sweep"
+  /usr/bin/python3 "$ROOT/scripts/merge_sweep.py" --report "$OUT"
+fi
 echo "report: $OUT/report.md"

@@ -67,18 +67,32 @@ QualityReport evaluate_quality(const std::vector<AllocRequest>& requests, const 
   return q;
 }
 
+std::vector<QualityField> quality_fields(const QualityReport& q) {
+  return {
+      {"instances", static_cast<double>(q.instances), true},
+      {"particles", static_cast<double>(q.particles), true},
+      {"iterations", static_cast<double>(q.iterations), true},
+      {"evaluations_per_solve", static_cast<double>(q.evaluations_per_solve), true},
+      {"pso_gap_median_pct", q.gap_median_pct, false},
+      {"pso_gap_p99_pct", q.gap_p99_pct, false},
+      {"pso_gap_max_pct", q.gap_max_pct, false},
+      {"pso_gap_controllable_median_pct", q.gap_ctrl_median_pct, false},
+      {"pso_gap_controllable_p99_pct", q.gap_ctrl_p99_pct, false},
+      {"pso_gap_controllable_max_pct", q.gap_ctrl_max_pct, false},
+  };
+}
+
 std::string quality_json(const QualityReport& q) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "{\"instances\": %zu, \"particles\": %d, \"iterations\": %d, "
-                "\"evaluations_per_solve\": %d, \"pso_gap_median_pct\": %.9g, "
-                "\"pso_gap_p99_pct\": %.9g, \"pso_gap_controllable_median_pct\": %.9g, "
-                "\"pso_gap_controllable_p99_pct\": %.9g, \"pso_gap_max_pct\": %.9g, "
-                "\"pso_gap_controllable_max_pct\": %.9g}",
-                q.instances, q.particles, q.iterations, q.evaluations_per_solve, q.gap_median_pct,
-                q.gap_p99_pct, q.gap_ctrl_median_pct, q.gap_ctrl_p99_pct, q.gap_max_pct,
-                q.gap_ctrl_max_pct);
-  return buf;
+  std::string out = "{";
+  char buf[128];
+  bool first = true;
+  for (const QualityField& f : quality_fields(q)) {
+    if (f.integer) std::snprintf(buf, sizeof buf, "%s\"%s\": %.0f", first ? "" : ", ", f.key, f.value);
+    else std::snprintf(buf, sizeof buf, "%s\"%s\": %.9g", first ? "" : ", ", f.key, f.value);
+    out += buf;
+    first = false;
+  }
+  return out + "}";
 }
 
 std::vector<AllocRequest> realistic_requests(std::size_t n, std::uint64_t seed,

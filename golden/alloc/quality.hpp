@@ -45,7 +45,16 @@ QualityReport evaluate_quality(const std::vector<AllocRequest>& requests, const 
                                const ExactConfig& ec = {},
                                const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-// The JSON object of the report (keys as in tb/bench/README.md).
+// The fields of the report's allocator_quality object, in order: the one list of its keys
+// (tb/bench/README.md). quality_json() and tva_report's JSON tree are both written from it.
+struct QualityField {
+  const char* key;
+  double value;
+  bool integer;  // written without a fraction
+};
+std::vector<QualityField> quality_fields(const QualityReport& q);
+
+// The JSON object of the report, as one line.
 std::string quality_json(const QualityReport& q);
 
 double median(std::vector<double> v);

@@ -30,16 +30,7 @@ void write_text(const fs::path& f, const std::string& s) {
 
 tva::Json quality_section(const tva::QualityReport& q) {
   tva::Json j = tva::Json::object();
-  j["instances"] = static_cast<double>(q.instances);
-  j["particles"] = q.particles;
-  j["iterations"] = q.iterations;
-  j["evaluations_per_solve"] = q.evaluations_per_solve;
-  j["pso_gap_median_pct"] = q.gap_median_pct;
-  j["pso_gap_p99_pct"] = q.gap_p99_pct;
-  j["pso_gap_max_pct"] = q.gap_max_pct;
-  j["pso_gap_controllable_median_pct"] = q.gap_ctrl_median_pct;
-  j["pso_gap_controllable_p99_pct"] = q.gap_ctrl_p99_pct;
-  j["pso_gap_controllable_max_pct"] = q.gap_ctrl_max_pct;
+  for (const tva::QualityField& f : tva::quality_fields(q)) j[f.key] = f.value;
   return j;
 }
 

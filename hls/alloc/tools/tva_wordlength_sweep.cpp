@@ -163,12 +163,14 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
   std::ofstream os(path);
   if (!os) throw std::runtime_error("cannot write " + path);
   os << "slip_frac_bits,coef_width,chosen,requests,gap_median_pct,gap_p99_pct,gap_max_pct,"
-        "gap_min_pct,max_sum_error_nm,meets_targets,meets_with_margin,seconds\n";
+        "gap_min_pct,max_sum_error_nm,meets_targets,meets_with_margin,seconds,target_median_pct,"
+        "target_p99_pct,margin\n";
   char buf[512];
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "%d,%d,%d,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%.1f\n", r.slip_frac,
-                  r.coef_width, r.chosen ? 1 : 0, r.n, r.median, r.p99, r.max, r.min,
-                  r.max_sum_err, r.meets() ? 1 : 0, r.meets_with_margin() ? 1 : 0, r.seconds);
+    std::snprintf(buf, sizeof buf, "%d,%d,%d,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%.1f,%g,%g,%g\n",
+                  r.slip_frac, r.coef_width, r.chosen ? 1 : 0, r.n, r.median, r.p99, r.max, r.min,
+                  r.max_sum_err, r.meets() ? 1 : 0, r.meets_with_margin() ? 1 : 0, r.seconds,
+                  kTargetMedianPct, kTargetP99Pct, kMargin);
     os << buf;
   }
   if (!os) throw std::runtime_error("error writing " + path);

@@ -1,0 +1,6 @@
+# tests/rtl/swarm (labels "rtl", "swarm"): the evaluator and the swarm against hls/alloc/pso_mpc.hpp,
+# bit for bit and cycle by cycle.
+
+# ---- evaluator (rtl/swarm/tva_pso_eval.sv)
+tva_add_test(test_rtl_eval SOURCES test_eval.cpp LIBS tva_rtl_eval tva_hls_alloc LABELS rtl swarm)
+target_include_directories(test_rtl_eval PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
