@@ -69,6 +69,10 @@ function(tva_rtl_unit lib)
     TRACE_FST
     VERILATOR_ARGS -Wall -Wno-fatal -O3 --x-assign fast --x-initial fast -I${TVA_RTL_GEN_DIR})
   add_dependencies(${lib} tva_rtl_generated)
+  # The Verilator runtime headers do not compile under the project's -Wextra -Werror: consumers
+  # see the model's include folders as SYSTEM.
+  get_target_property(_inc ${lib} INTERFACE_INCLUDE_DIRECTORIES)
+  set_target_properties(${lib} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_inc}")
   # Consumers see the trace switches the model was built with.
   target_compile_definitions(${lib} INTERFACE VM_TRACE=1 VM_TRACE_FST=1)
   set(_labels rtl ${U_LABELS})
@@ -83,7 +87,8 @@ function(tva_rtl_unit lib)
   endif()
 endfunction()
 
-# ---- parts (each folder's CMakeLists.txt calls tva_rtl_unit for its unit tops)
+# ---- parts (each folder's CMakeLists.txt calls tva_rtl_unit for its unit tops and exports its
+# source list as TVA_RTL_<PART>_SOURCES, CACHE INTERNAL, submodules first)
 foreach(_part rng arith setup swarm top)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
     add_subdirectory(${_part})

@@ -1,4 +1,11 @@
 # Scenarios, closed loop, metrics and the programs tva_sim and tva_report.
+# rtl/: the Verilated allocator top behind tva::Allocator ("mpc_rtl_core", tva_tb_rtl).
+if(TARGET tva_rtl_top)
+  add_library(tva_tb_rtl STATIC rtl/rtl_allocator.cpp)
+  target_include_directories(tva_tb_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(tva_tb_rtl PUBLIC tva_hls_alloc PRIVATE tva_rtl_top tva_warnings)
+endif()
+
 add_library(tva_tb STATIC
   dlc.cpp
   scenario.cpp

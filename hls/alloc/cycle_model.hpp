@@ -3,23 +3,36 @@
 //
 // Operator latencies (registered outputs): multiplier 1 cycle; reciprocal 7 (normalise, seed ROM,
 // two Newton steps of two products each, denormalise); exp 6 (x log2 e, ROM + remainder, three
-// polynomial products, ROM x polynomial and shift). Each unit is pipelined with II = 1 and
-// instantiated once: the four wheels pass through the set-up one per clock, one cycle apart.
+// polynomial products, ROM x polynomial and shift). Each unit is pipelined with II = 1.
 //
-// SET-UP (per solve), times for wheel i (add i: wheels issue one clock apart):
-//   cycle 0          request register; 1/V issues on the reciprocal unit (ready at 7)
-//   1 + i            dfz = Fz / Fz0 - 1
-//   2 + i            pkx3 dfz; exp_small issues (exp unit, ready 8 + i); pkx1 + pkx2 dfz
-//   9 + i            h = lin exp;  10 + i  Ck = Fz h;  11 + i  (c1 + c2 (kappa + 1)) Ck;
-//   12 + i           y = ... / V; exp_neg and 1/y issue (exp ready 18 + i, reciprocal 19 + i)
-//   19 + i, 20 + i   (1 - Phi) / y, Gamma = b Ts g;  11 + i gain = (d/2) side Ck
-//   16 + i           1/h issues (the reciprocal unit is busy with 1/V at 0 and 1/y at 12..15)
-//   23 + i, 24 + i   mu / h, then min(kappa_max, .) ready at 25 + i -> wheel 3 done at 28
-//   the SCA warm start (one product, a compare, two adds) runs beside, on its own multiplier.
-//   => setup_cycles() = 29 (28 + the request register).
-// SWARM: iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the
-// evaluator pipeline one per clock; the synchronous gbest waits for the last particle to leave,
-// so an iteration takes P + L cycles. Pipeline stages (L = FxConfig::eval_latency = 12):
+// SET-UP (per solve, rtl/setup/tva_setup.sv): the four wheels stream through one pipeline one
+// clock apart; 1/V, exp_small, 1/h, exp_neg and 1/y each have their own unit. Stage s of wheel
+// i is written at edge 1 + s + i (edge 1 = the request register); a product stage is one
+// register (product and its AC_RND/AC_SAT narrowing, kMulLatency = 1). E = kExpLatency,
+// R = kRecipLatency, G = max(E, R):
+//   1                dfz = Fz / Fz0 - 1
+//   2                pkx3 dfz (exp_small issues);  lin = pkx1 + pkx2 dfz
+//   2 + E            exp(pkx3 dfz) out of the unit (lin delayed to meet it)
+//   3 + E            h = lin exp;  1/h issues
+//   4 + E            Ck = Fz h;  coef = c1 + c2 (kappa + 1)
+//   5 + E            coef Ck (exact);  gain = (d/2) side Ck
+//   6 + E            y = coef Ck / V (1/V issued at edge 2, ready at 1 + R);  exp_neg, 1/y issue
+//   7 + 2E           Phi = PhiT(exp(-y))
+//   4 + E + R        klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
+//   6 + E + G        y^2, y^3 of the series, exp(-y) and 1/y aligned
+//   7 + E + G        g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
+//   8 + E + G        Gamma = b Ts g (b Ts = BTsCoef / V registered at 2 + R)
+//   beside the wheels: Tt and t_prev clamps, x0, Mz_ref [kNm] at edge 2; SCA warm start (one
+//   product, then compares and adds) at edge 3.
+//   => setup_cycles() = 8 + E + G + kWheels = 25: wheel 3's Gamma is written at edge 25, with
+//   done_o.
+// SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
+// Iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the evaluator
+// pipeline one per clock (slots 0..P-1); particle p's compare and pbest write (stage L) is at slot
+// p + L - 1; the synchronous gbest waits for the last particle to leave (slot P + L - 2), and slot
+// P + L - 1 hands the iteration's gbest position to the next iteration's moves (double buffer)
+// while particle 0's x, v, pbest are read (registered memory reads); so an iteration takes P + L
+// cycles. Pipeline stages (L = FxConfig::eval_latency = 12):
 //   1  lane words, r1 r2, c1 r1 and c2 r2 (iteration 0: u, lo + R u, or the warm-start coordinates)
 //   2  w V, c1 r1 (pbest - X), c2 r2 (gbest - X)
 //   3  V sum and clamp, X + V and clamp
@@ -32,7 +45,8 @@
 //   10 x3; Mz2, d2; err1^2
 //   11 Mz3, d3, err2^2, err3^2, x3^2; sums of squares
 //   12 weight products, adder tree into CostT, compare with pbest_p (write) and the running gbest
-// Final response: read gbest's step 0 from the pbest memory (1), output register (1).
+// Final response: the last iteration's hand-over slot reads the gbest plan from the pbest memory;
+// output register (1). kFinalCycles = 2: the start register and the output register.
 #ifndef TVA_HLS_ALLOC_CYCLE_MODEL_HPP
 #define TVA_HLS_ALLOC_CYCLE_MODEL_HPP
 
@@ -48,18 +62,26 @@ inline constexpr int kRecipLatency = 7;
 inline constexpr int kExpLatency = 6;
 inline constexpr int kFinalCycles = 2;
 
-// Set-up latency from the operator latencies (see the table above).
+// Set-up latency from the operator latencies (see the SET-UP table above).
 constexpr int setup_cycles() {
+  static_assert(kMulLatency == 1, "the set-up RTL registers each product stage once");
+  const int request = 1;  // edge 1: the request register
+  // Stage of y: dfz, arg, exp_small, h, Ck, coef Ck, y.
+  const int y_stage = 2 * kMulLatency + kExpLatency + 4 * kMulLatency;
+  // exp(-y) and 1/y side by side, then g and Gamma.
+  const int g_inputs = kExpLatency > kRecipLatency ? kExpLatency : kRecipLatency;
+  const int gamma_stage = y_stage + g_inputs + 2 * kMulLatency;
+  // klim chain: dfz, arg, exp_small, h, 1/h, mu / h.
+  const int klim_stage = 2 * kMulLatency + kExpLatency + kMulLatency + kRecipLatency + kMulLatency;
+  const int last_stage = gamma_stage > klim_stage ? gamma_stage : klim_stage;
   const int wheels_stagger = kWheels - 1;
-  // Gamma chain: dfz, arg, exp_small, h, Ck, coef Ck, /V, then max(exp_neg, 1/y), two products.
-  const int y_ready = 1 + kMulLatency + kMulLatency + kExpLatency + kMulLatency + kMulLatency + kMulLatency;
-  const int gamma_done = y_ready + (kRecipLatency > kExpLatency ? kRecipLatency : kExpLatency) + 2 * kMulLatency;
-  // klim chain: 1/h issues after the four 1/y on the shared reciprocal unit.
-  const int recip_h_issue = y_ready + kWheels;
-  const int klim_done = recip_h_issue + kRecipLatency + kMulLatency + 1;
-  const int last = (gamma_done > klim_done ? gamma_done : klim_done) + wheels_stagger;
-  return last + 1;  // + the request register
+  return request + last_stage + wheels_stagger;
 }
+// The once-per-request 1/V (issued at edge 2, ready after edge 1 + R) is there for wheel 0's y
+// stage. Gamma is always the last output (gamma_stage - klim_stage = 4 + G - R > 0), so the
+// RTL's done_o is timed on it.
+static_assert(1 + kRecipLatency <= 2 * kMulLatency + kExpLatency + 4 * kMulLatency,
+              "1/V must be ready for wheel 0's y");
 
 template <class Cfg = FxConfig>
 constexpr int iteration_cycles() {

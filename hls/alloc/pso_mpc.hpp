@@ -10,6 +10,8 @@
 //                    of golden/alloc/torque_space.hpp,
 //   cost()         - the cost of golden/alloc/mpc_model.hpp (eqs. (15)-(24)), pipelined in
 //                    hardware at one plan per clock,
+//   move_particle(), init_position() - one particle's PSO move / random initial position (the
+//                    evaluator's first stages),
 //   PsoMpcT::run() - the PSO exactly as the SPECIFICATION of golden/alloc/pso.hpp says.
 // All word lengths and constants come from config.hpp. Static arrays, constant loop bounds,
 // labelled loops, no heap, no recursion, no floating point; TVA_HLS_PRAGMA (types/hls_pragma.hpp)
@@ -93,14 +95,32 @@ constexpr T max_of() {
 inline constexpr ac_fixed<1, 0, false> kHalf = from_raw<ac_fixed<1, 0, false>>(1);
 }  // namespace detail
 
+// Internal types and constants of sca_allocation() and setup_model(), named here so that the RTL
+// package can export them (rtl/gen/emit_setup.cpp); the two functions below use exactly these.
+template <class Cfg>
+struct SetupInternalsT {
+  // sca_allocation(): Tt_c / 4 (Tt_c's pattern with two more fraction bits, exact) and
+  // Tt_c / 4 +- min(|D|, room) (exact).
+  using ScaCommonT = ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width, true>;
+  using ScaSumT = ac_fixed<Cfg::ScaDiffT::width + 2, Cfg::ScaDiffT::i_width + 1, true>;
+  // setup_model(), series branch of Gamma (y < 2^small_y_log2): y^2, y^3 and the constants
+  // 1/6 and 1/24 (rounded up).
+  using Y2T = ac_fixed<30, -8, false, AC_RND>;
+  using Y3T = ac_fixed<30, -12, false, AC_RND>;
+  using SixthT = ac_fixed<18, -2, false>;
+  using TwentyFourthT = ac_fixed<18, -4, false>;
+  static constexpr long long sixth_raw = (1LL << 20) / 6 + 1;
+  static constexpr long long twentyfourth_raw = (1LL << 22) / 24 + 1;
+};
+
 // SCA warm start (see config.hpp ScaGainT): computed beside the set-up, from the clamped Tt.
 template <class Cfg>
 void sca_allocation(const typename Cfg::TotalT& tt_c, const typename Cfg::MzRefT& mz_ref,
                     typename Cfg::TorqueT out[kWheels]) {
   using TorqueT = typename Cfg::TorqueT;
+  using Si = SetupInternalsT<Cfg>;
   const typename Cfg::ScaDiffT dd = mz_ref * from_raw<typename Cfg::ScaGainT>(Cfg::sca_gain_raw);
-  const ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width, true> common =
-      tt_c * ac_fixed<1, -1, false>(0.25);
+  const typename Si::ScaCommonT common = tt_c * ac_fixed<1, -1, false>(0.25);
   const auto te = from_raw<TorqueT>(Cfg::te_max_raw);
   const auto room = te - (common < 0 ? decltype(common)(-common) : common);  // >= 0
   const bool neg = dd < 0;
@@ -110,7 +130,7 @@ void sca_allocation(const typename Cfg::TotalT& tt_c, const typename Cfg::MzRefT
   for (int i = 0; i < kWheels; ++i) {
     TVA_HLS_PRAGMA(hls_unroll yes)
     const bool up = (kWheelSide[i] > 0.0) != neg;
-    const ac_fixed<Cfg::ScaDiffT::width + 2, Cfg::ScaDiffT::i_width + 1, true> t = up ? common + mag : common - mag;
+    const typename Si::ScaSumT t = up ? common + mag : common - mag;
     const TorqueT nte = -te;
     out[i] = t > te ? te : (t < nte ? nte : TorqueT(t));
   }
@@ -120,6 +140,7 @@ void sca_allocation(const typename Cfg::TotalT& tt_c, const typename Cfg::MzRefT
 template <class Cfg>
 FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
   using C = Cfg;
+  using Si = SetupInternalsT<Cfg>;
   FxModelT<Cfg> m;
   const auto v_min = from_raw<typename C::SpeedT>(C::v_min_raw);
   const typename C::SpeedT v = r.v < v_min ? v_min : r.v;
@@ -135,8 +156,8 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
   const auto half_track = from_raw<typename C::HalfTrackT>(C::half_track_raw);
   const ac_fixed<2, 2, false> one = 1;
   const typename C::YT y_small = from_raw<typename C::YT>(1LL << (C::YT::width - C::YT::i_width + C::small_y_log2));
-  const ac_fixed<18, -2, false> sixth = from_raw<ac_fixed<18, -2, false>>((1LL << 20) / 6 + 1);
-  const ac_fixed<18, -4, false> twentyfourth = from_raw<ac_fixed<18, -4, false>>((1LL << 22) / 24 + 1);
+  const auto sixth = from_raw<typename Si::SixthT>(Si::sixth_raw);
+  const auto twentyfourth = from_raw<typename Si::TwentyFourthT>(Si::twentyfourth_raw);
   // The loop runs on one sequential unit (multiplier + reciprocal + exp); not unrolled.
   [[maybe_unused]] SETUP_WHEELS:
   for (int i = 0; i < kWheels; ++i) {
@@ -162,8 +183,8 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
     // Gamma = b Ts (1 - Phi) / (a Ts)
     typename C::GRatioT g;
     if (y < y_small) {
-      const ac_fixed<30, -8, false, AC_RND> y2 = y * y;
-      const ac_fixed<30, -12, false, AC_RND> y3 = y2 * y;
+      const typename Si::Y2T y2 = y * y;
+      const typename Si::Y3T y3 = y2 * y;
       g = one - y * detail::kHalf + y2 * sixth - y3 * twentyfourth;
     } else {
       const typename C::InvYT inv_y = fxm::recip<typename C::InvYT>(y);
@@ -201,12 +222,20 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
 // ------------------------------------------------------------------ torque space
 // Torques of one step from (a, b, c): FL, FR, RL rounded, RR = Tt_c - (FL + FR + RL) (exact sum),
 // then clamped to +-Te_max (step 1 of the repair).
+// Internal types of coords_to_torques() (named for the RTL package, rtl/gen/emit_swarm.cpp).
+template <class Cfg>
+struct C2tTypesT {
+  using FourthT = ac_fixed<1, -1, false>;                                         // the constant 1/4
+  using QuarterT = ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width, true>;  // Tt_c / 4, exact
+  using RawT = ac_fixed<Cfg::TotalT::width + 1, Cfg::TotalT::i_width + 1, true, AC_RND, AC_SAT>;  // before the box clamp
+};
+
 template <class Cfg>
 void coords_to_torques(const typename Cfg::TotalT& tt_c, const typename Cfg::PosT& a,
                        const typename Cfg::PosT& b, const typename Cfg::PosT& c,
                        typename Cfg::TorqueT t[kWheels]) {
-  using Raw = ac_fixed<Cfg::TotalT::width + 1, Cfg::TotalT::i_width + 1, true, AC_RND, AC_SAT>;
-  const ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width, true> q = tt_c * ac_fixed<1, -1, false>(0.25);
+  using Raw = typename C2tTypesT<Cfg>::RawT;
+  const typename C2tTypesT<Cfg>::QuarterT q = tt_c * typename C2tTypesT<Cfg>::FourthT(0.25);
   const Raw fl = q + (b - a - c) * detail::kHalf;
   const Raw fr = q + (a + b + c) * detail::kHalf;
   const Raw rl = q + (c - a - b) * detail::kHalf;
@@ -222,10 +251,19 @@ void coords_to_torques(const typename Cfg::TotalT& tt_c, const typename Cfg::Pos
 }
 
 // Redistribution passes (torque_space.hpp) on clamped torques; see the DECISION above.
+// Internal types of repair() (named for the RTL package, rtl/gen/emit_swarm.cpp).
+template <class Cfg>
+struct RepairTypesT {
+  using RT = ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width + 2, true>;             // residual r, first
+  using DeltaT = ac_fixed<RT::width, RT::i_width, true, AC_TRN_ZERO, AC_SAT>;               // r (1/n)
+  using StepT = ac_fixed<RT::width + 1, RT::i_width + 1, true>;                             // t + delta before the clamp
+  using CountT = ac_int<3, false>;                                                          // n - 1
+};
+
 template <class Cfg>
 void repair(const typename Cfg::TotalT& tt_c, typename Cfg::TorqueT t[kWheels]) {
-  using RT = ac_fixed<Cfg::TotalT::width + 2, Cfg::TotalT::i_width + 2, true>;
-  using DeltaT = ac_fixed<RT::width, RT::i_width, true, AC_TRN_ZERO, AC_SAT>;
+  using RT = typename RepairTypesT<Cfg>::RT;
+  using DeltaT = typename RepairTypesT<Cfg>::DeltaT;
   const auto te = from_raw<typename Cfg::TorqueT>(Cfg::te_max_raw);
   const typename Cfg::TorqueT nte = -te;
   [[maybe_unused]] REPAIR_PASS:
@@ -241,13 +279,13 @@ void repair(const typename Cfg::TotalT& tt_c, typename Cfg::TorqueT t[kWheels]) 
       n += fr[i] ? 1 : 0;
     }
     const DeltaT delta = r * from_raw<typename Cfg::RecipNT>(Cfg::recip_n_raw[n]);
-    const RT first = r - delta * ac_int<3, false>(n > 0 ? n - 1 : 0);
+    const RT first = r - delta * typename RepairTypesT<Cfg>::CountT(n > 0 ? n - 1 : 0);
     bool seen = false;
     [[maybe_unused]] MOVE_WHEELS:
     for (int i = 0; i < kWheels; ++i) {
       TVA_HLS_PRAGMA(hls_unroll yes)
       if (fr[i]) {
-        const ac_fixed<RT::width + 1, RT::i_width + 1, true> nt = t[i] + (seen ? RT(delta) : first);
+        const typename RepairTypesT<Cfg>::StepT nt = t[i] + (seen ? RT(delta) : first);
         t[i] = nt > te ? te : (nt < nte ? nte : typename Cfg::TorqueT(nt));
         seen = true;
       }
@@ -277,6 +315,12 @@ void repair_position(const typename Cfg::TotalT& tt_c, typename Cfg::PosT x[Cfg:
 }
 
 // ------------------------------------------------------------------ cost, eqs. (15)-(24)
+// Internal type of cost() (named for the RTL package, rtl/gen/emit_swarm.cpp).
+template <class Cfg>
+struct CostTypesT {
+  using MzSumT = ac_fixed<Cfg::GainT::width + Cfg::SlipT::width + 2, Cfg::GainT::i_width + Cfg::SlipT::i_width + 2, true>;  // sum g x
+};
+
 template <class Cfg>
 typename Cfg::CostT cost(const FxModelT<Cfg>& m, const FxPlanT<Cfg>& u) {
   using C = Cfg;
@@ -295,7 +339,7 @@ typename Cfg::CostT cost(const FxModelT<Cfg>& m, const FxPlanT<Cfg>& u) {
   [[maybe_unused]] STEPS:
   for (int j = 0; j < kHorizon; ++j) {
     TVA_HLS_PRAGMA(hls_unroll yes)
-    ac_fixed<C::GainT::width + C::SlipT::width + 2, C::GainT::i_width + C::SlipT::i_width + 2, true> mz = 0;
+    typename CostTypesT<Cfg>::MzSumT mz = 0;
     [[maybe_unused]] WHEELS:
     for (int i = 0; i < kWheels; ++i) {
       TVA_HLS_PRAGMA(hls_unroll yes)
@@ -326,6 +370,56 @@ typename Cfg::CostT cost(const FxModelT<Cfg>& m, const FxPlanT<Cfg>& u) {
                                    typename C::CostT(from_raw<typename C::WTermRT>(C::w_term_rear_raw) * t_rear);
   // Balanced adder tree, saturating into CostT.
   return typename C::CostT((j_track + j_energy) + (j_rate + (j_slip + j_term)));
+}
+
+// ------------------------------------------------------------------ particle move, initial position
+// One particle's move (PSO update of every coordinate d with the lane word w[d]): velocity v and
+// position x in place; xb = the particle's personal best, xg = the global best position.
+template <class Cfg>
+void move_particle(const std::uint32_t w[Cfg::dims], const typename Cfg::PosT xb[Cfg::dims],
+                   const typename Cfg::PosT xg[Cfg::dims], typename Cfg::PosT x[Cfg::dims],
+                   typename Cfg::VelT v[Cfg::dims]) {
+  using PosT = typename Cfg::PosT;
+  using VelT = typename Cfg::VelT;
+  const PosT lo = from_raw<PosT>(Cfg::pos_lo_raw), hi = from_raw<PosT>(Cfg::pos_hi_raw);
+  const VelT vmax = from_raw<VelT>(Cfg::vmax_raw);
+  const VelT nvmax = -vmax;
+  const auto inertia = from_raw<typename Cfg::InertiaT>(Cfg::inertia_raw);
+  const auto c1 = from_raw<typename Cfg::AccelT>(Cfg::c1_raw);
+  const auto c2 = from_raw<typename Cfg::AccelT>(Cfg::c2_raw);
+  [[maybe_unused]] MOVE_DIMS:
+  for (int d = 0; d < Cfg::dims; ++d) {
+    TVA_HLS_PRAGMA(hls_unroll yes)
+    const typename Cfg::RandT r1 = from_raw<typename Cfg::RandT>(w[d] >> 16);
+    const typename Cfg::RandT r2 = from_raw<typename Cfg::RandT>(w[d] & 0xffffu);
+    const typename Cfg::AccelT c1r1 = c1 * r1;
+    const typename Cfg::AccelT c2r2 = c2 * r2;
+    const auto vn = inertia * v[d] + c1r1 * (xb[d] - x[d]) + c2r2 * (xg[d] - x[d]);
+    const VelT vc = vn > vmax ? vmax : (vn < nvmax ? nvmax : VelT(vn));
+    v[d] = vc;
+    const auto xn = x[d] + vc;
+    x[d] = xn > hi ? hi : (xn < lo ? lo : PosT(xn));
+  }
+}
+
+// Internal type of init_position() (named for the RTL package, rtl/gen/emit_swarm.cpp).
+struct InitTypes {
+  using RangeT = ac_int<16, false>;  // R = 4 Te_max [Nm], an integer
+};
+
+// Random initial position x = lo + R u (u = the high half of the lane word w[d]), velocity 0.
+template <class Cfg>
+void init_position(const std::uint32_t w[Cfg::dims], typename Cfg::PosT x[Cfg::dims],
+                   typename Cfg::VelT v[Cfg::dims]) {
+  const typename Cfg::PosT lo = from_raw<typename Cfg::PosT>(Cfg::pos_lo_raw);
+  const InitTypes::RangeT range = Cfg::pos_range_int;
+  [[maybe_unused]] INIT_DIMS:
+  for (int d = 0; d < Cfg::dims; ++d) {
+    TVA_HLS_PRAGMA(hls_unroll yes)
+    const typename Cfg::RandT r = from_raw<typename Cfg::RandT>(w[d] >> 16);
+    x[d] = lo + range * r;
+    v[d] = 0;
+  }
 }
 
 // ------------------------------------------------------------------ the PSO top
@@ -359,26 +453,18 @@ class PsoMpcT {
   // The swarm part of a solve on a set-up model (the RTL's swarm core has this interface).
   Response swarm(const Model& m) {
     const auto tt = m.tt_c;
-    const PosT lo = from_raw<PosT>(Cfg::pos_lo_raw), hi = from_raw<PosT>(Cfg::pos_hi_raw);
-    const VelT vmax = from_raw<VelT>(Cfg::vmax_raw);
-    const VelT nvmax = -vmax;
-    const auto inertia = from_raw<typename Cfg::InertiaT>(Cfg::inertia_raw);
-    const auto c1 = from_raw<typename Cfg::AccelT>(Cfg::c1_raw);
-    const auto c2 = from_raw<typename Cfg::AccelT>(Cfg::c2_raw);
-    const ac_int<16, false> range = Cfg::pos_range_int;
 
     // ---- iteration 0: random positions (every particle draws), warm starts, repair, cost
     [[maybe_unused]] INIT_PARTICLES:
     for (int p = 0; p < P; ++p) {
       TVA_HLS_PRAGMA(hls_pipeline_init_interval 1)
-      [[maybe_unused]] INIT_DIMS:
+      std::uint32_t w[D];
+      [[maybe_unused]] INIT_DRAW:
       for (int d = 0; d < D; ++d) {
         TVA_HLS_PRAGMA(hls_unroll yes)
-        const std::uint32_t w = lanes_[d].next();
-        const typename Cfg::RandT r = from_raw<typename Cfg::RandT>(w >> 16);
-        x_[p][d] = lo + range * r;
-        v_[p][d] = 0;
+        w[d] = lanes_[d].next();
       }
+      init_position<Cfg>(w, x_[p], v_[p]);
     }
     Plan warm[3];
     bool use_warm[3] = {has_prev_, true, true};
@@ -431,20 +517,13 @@ class PsoMpcT {
       [[maybe_unused]] PARTICLES:
       for (int p = 0; p < P; ++p) {
         TVA_HLS_PRAGMA(hls_pipeline_init_interval 1)
-        [[maybe_unused]] MOVE_DIMS:
+        std::uint32_t w[D];
+        [[maybe_unused]] MOVE_DRAW:
         for (int d = 0; d < D; ++d) {
           TVA_HLS_PRAGMA(hls_unroll yes)
-          const std::uint32_t w = lanes_[d].next();
-          const typename Cfg::RandT r1 = from_raw<typename Cfg::RandT>(w >> 16);
-          const typename Cfg::RandT r2 = from_raw<typename Cfg::RandT>(w & 0xffffu);
-          const typename Cfg::AccelT c1r1 = c1 * r1;
-          const typename Cfg::AccelT c2r2 = c2 * r2;
-          const auto vn = inertia * v_[p][d] + c1r1 * (xb_[p][d] - x_[p][d]) + c2r2 * (xb_[g][d] - x_[p][d]);
-          const VelT vc = vn > vmax ? vmax : (vn < nvmax ? nvmax : VelT(vn));
-          v_[p][d] = vc;
-          const auto xn = x_[p][d] + vc;
-          x_[p][d] = xn > hi ? hi : (xn < lo ? lo : PosT(xn));
+          w[d] = lanes_[d].next();
         }
+        move_particle<Cfg>(w, xb_[p], xb_[g], x_[p], v_[p]);
         repair_position<Cfg>(tt, x_[p], u_[p]);
         f_[p] = cost<Cfg>(m, u_[p]);
       }

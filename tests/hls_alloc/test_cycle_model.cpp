@@ -17,9 +17,10 @@ TEST(CycleModel, SolveFitsTheBudget) {
   EXPECT_EQ(c, setup_cycles() + (FxConfig::iterations + 1) * (FxConfig::particles + FxConfig::eval_latency) +
                    kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
-  // The set-up table in the header: 29 cycles with the operator latencies stated there.
-  EXPECT_EQ(setup_cycles(), 29);
-  EXPECT_EQ(c, 1851);
+  // The set-up table in the header (rtl/setup/tva_setup.sv): 25 cycles with the operator
+  // latencies stated there; the swarm 65 x 28 + 2 = 1822.
+  EXPECT_EQ(setup_cycles(), 25);
+  EXPECT_EQ(c, 1847);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {

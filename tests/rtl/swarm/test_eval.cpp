@@ -1,12 +1,606 @@
-// test_eval.cpp - tva_pso_eval against hls/alloc/pso_mpc.hpp (placeholder).
+// test_eval.cpp - tva_pso_eval (rtl/swarm) against move_particle / init_position,
+// repair_position and cost of hls/alloc/pso_mpc.hpp: every output of every particle bit for bit,
+// a new particle on every clock (II = 1), each compared exactly EvalLatency - 1 edges after the
+// edge that sampled it (out_valid_o checked on every cycle, so the latency is exact).
+//
+// Models come from setup_model() of realistic requests and of edge-case requests (Tt at and
+// beyond +-4 Te_max, t_prev at and beyond its limits, huge Mz_ref, small mu, minimum speed,
+// extreme slips, zeros), and, for the saturation paths of the cost, synthetic models with every
+// field over its full type range. Particles: all three modes; positions, bests and velocities
+// over the full type ranges, inside and near the box; lane words random and at their extremes.
+// On a mismatch the first differing field is printed with its stage, cycle, inputs and the C++
+// intermediate values (moved position, plan after the box clamp and after each repair pass).
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <random>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
 #include "Vtva_pso_eval.h"
+#include "alloc/csim_allocator.hpp"
+#include "alloc/pso_mpc.hpp"
+#include "alloc/quality.hpp"
 #include "rtl_sim.hpp"
 
-TEST(RtlEval, Builds) {
-  tva::rtl::Sim<Vtva_pso_eval> sim("eval");
-  sim.reset();
-  sim.tick();
-  EXPECT_EQ(sim->out_valid_o, 0);
+namespace {
+
+using namespace tva;
+using namespace tva::hls;
+using Cfg = FxConfig;
+using PosT = Cfg::PosT;
+using VelT = Cfg::VelT;
+using TorqueT = Cfg::TorqueT;
+using CostT = Cfg::CostT;
+using tva::rtl::bits_of;
+using tva::rtl::set_bits;
+
+constexpr int kDims = Cfg::dims;
+constexpr int kH = kHorizon;
+constexpr int kW = kWheels;
+constexpr int kStages = Cfg::eval_latency - 1;  // register stages of the evaluator
+constexpr int kIdxBits = [] {
+  int b = 0;
+  while ((1 << b) < Cfg::particles) ++b;
+  return b;
+}();
+constexpr int kWordBits = 32;
+
+// Mode codes of in_mode_i (tva_cfg_pkg::EvalMode*, rtl/gen/emit_swarm.cpp).
+enum Mode : int { kMove = 0, kInitRandom = 1, kInitGiven = 2 };
+const char* mode_name(int m) { return m == kMove ? "MOVE" : (m == kInitRandom ? "INIT_RANDOM" : "INIT_GIVEN"); }
+
+// The same repair with one pass: three of them are repair<Cfg> (checked below); used only to
+// show the plan between the RTL's repair stages when a comparison fails.
+struct OnePassCfg : FxConfig {
+  static constexpr int repair_passes = 1;
+};
+
+std::uint64_t mask(int w) { return w >= 64 ? ~0ull : ((1ull << w) - 1); }
+template <class T>
+std::uint64_t raw(const T& v) {
+  return static_cast<std::uint64_t>(v.template slc<T::width>(0).to_int64()) & mask(T::width);
 }
+template <class T>
+T of_raw(std::uint64_t bits) {
+  return from_raw<T>(static_cast<long long>(bits & mask(T::width)));
+}
+template <class T>
+std::string show(const T& v) {
+  std::ostringstream s;
+  s << v.to_double() << " (raw 0x" << std::hex << raw(v) << ")";
+  return s.str();
+}
+
+struct Particle {
+  int mode = kMove;
+  unsigned idx = 0;
+  PosT x[kDims], xb[kDims], xg[kDims];
+  VelT v[kDims];
+  std::uint32_t w[kDims] = {};
+};
+
+struct Expected {
+  std::uint64_t due = 0;  // sim.cycle() after which the outputs show this particle
+  Particle in;
+  PosT xm[kDims];          // after the move / initial position (stage 2)
+  VelT vm[kDims];
+  FxPlan plan[Cfg::repair_passes + 1];  // after the box clamp (0) and after each repair pass
+  PosT x[kDims];           // written back
+  VelT v[kDims];
+  FxPlan u;
+  CostT cost;
+};
+
+Expected reference(const FxModel& m, const Particle& p) {
+  Expected e;
+  e.in = p;
+  PosT x[kDims];
+  VelT v[kDims];
+  for (int d = 0; d < kDims; ++d) {
+    x[d] = p.x[d];
+    v[d] = p.v[d];
+  }
+  if (p.mode == kMove) {
+    move_particle<Cfg>(p.w, p.xb, p.xg, x, v);
+  } else if (p.mode == kInitRandom) {
+    init_position<Cfg>(p.w, x, v);
+  } else {
+    for (int d = 0; d < kDims; ++d) v[d] = 0;
+  }
+  for (int d = 0; d < kDims; ++d) {
+    e.xm[d] = x[d];
+    e.vm[d] = v[d];
+  }
+  for (int j = 0; j < kH; ++j) {
+    coords_to_torques<Cfg>(m.tt_c, x[3 * j], x[3 * j + 1], x[3 * j + 2], e.plan[0].t[j]);
+    for (int k = 1; k <= Cfg::repair_passes; ++k) {
+      for (int i = 0; i < kW; ++i) e.plan[k].t[j][i] = e.plan[k - 1].t[j][i];
+      repair<OnePassCfg>(m.tt_c, e.plan[k].t[j]);
+    }
+  }
+  repair_position<Cfg>(m.tt_c, x, e.u);  // the reference itself
+  for (int d = 0; d < kDims; ++d) {
+    e.x[d] = x[d];
+    e.v[d] = v[d];
+  }
+  e.cost = cost<Cfg>(m, e.u);
+  return e;
+}
+
+template <class T>
+T type_max() {
+  T t;
+  t.template set_val<AC_VAL_MAX>();
+  return t;
+}
+template <class T>
+T type_min() {
+  T t;
+  t.template set_val<AC_VAL_MIN>();
+  return t;
+}
+// What the compared particles exercised (from the C++ reference), printed per test.
+struct Coverage {
+  long modes[3] = {};
+  long v_clamped = 0;  // coordinates whose new velocity is +-vmax (MOVE)
+  long x_clamped = 0;  // coordinates whose new position is lo or hi (MOVE)
+  long pass_active[Cfg::repair_passes + 1] = {};  // steps that repair pass k (1..) changed
+  long cost_saturated = 0;
+
+  void add(const Expected& e) {
+    ++modes[e.in.mode];
+    const VelT vmax = from_raw<VelT>(Cfg::vmax_raw);
+    const VelT nvmax = -vmax;
+    const PosT lo = from_raw<PosT>(Cfg::pos_lo_raw), hi = from_raw<PosT>(Cfg::pos_hi_raw);
+    if (e.in.mode == kMove) {
+      for (int d = 0; d < kDims; ++d) {
+        if (e.vm[d] == vmax || e.vm[d] == nvmax) ++v_clamped;
+        if (e.xm[d] == lo || e.xm[d] == hi) ++x_clamped;
+      }
+    }
+    for (int k = 1; k <= Cfg::repair_passes; ++k) {
+      for (int j = 0; j < kH; ++j) {
+        bool changed = false;
+        for (int i = 0; i < kW; ++i) changed = changed || e.plan[k].t[j][i] != e.plan[k - 1].t[j][i];
+        if (changed) ++pass_active[k];
+      }
+    }
+    if (e.cost == type_max<CostT>()) ++cost_saturated;
+  }
+  void print(const char* what) const {
+    std::printf("%s: modes move/random/given %ld/%ld/%ld; coordinates with |v'| = vmax %ld, x' at the "
+                "box %ld; steps changed by repair pass 1/2/3 %ld/%ld/%ld; cost saturated %ld\n",
+                what, modes[0], modes[1], modes[2], v_clamped, x_clamped, pass_active[1], pass_active[2],
+                pass_active[Cfg::repair_passes], cost_saturated);
+  }
+};
+
+// ------------------------------------------------------------------ the bench
+class EvalBench {
+ public:
+  EvalBench() : sim_("eval") { sim_.reset(); }
+
+  tva::rtl::Sim<Vtva_pso_eval>& sim() { return sim_; }
+
+  void set_model(const FxModel& m) {
+    model_ = m;
+    auto& t = sim_.model();
+    for (int i = 0; i < kW; ++i) {
+      set_bits(t.phi_i, i * Cfg::PhiT::width, Cfg::PhiT::width, raw(m.phi[i]));
+      set_bits(t.gamma_i, i * Cfg::GammaT::width, Cfg::GammaT::width, raw(m.gamma[i]));
+      set_bits(t.gain_i, i * Cfg::GainT::width, Cfg::GainT::width, raw(m.gain[i]));
+      set_bits(t.klim_i, i * Cfg::KlimT::width, Cfg::KlimT::width, raw(m.klim[i]));
+      set_bits(t.x0_i, i * Cfg::SlipT::width, Cfg::SlipT::width, raw(m.x0[i]));
+      set_bits(t.tprev_i, i * TorqueT::width, TorqueT::width, raw(m.t_prev[i]));
+    }
+    set_bits(t.ttc_i, 0, Cfg::TotalT::width, raw(m.tt_c));
+    set_bits(t.mzr_i, 0, Cfg::MzT::width, raw(m.mzr));
+  }
+
+  // Drives one particle (or a bubble when p is null) for the next edge, ticks, checks.
+  bool step(const Particle* p) {
+    auto& t = sim_.model();
+    t.in_valid_i = p ? 1 : 0;
+    if (p) {
+      t.in_mode_i = static_cast<std::uint8_t>(p->mode);
+      t.in_idx_i = static_cast<std::uint8_t>(p->idx);
+      for (int d = 0; d < kDims; ++d) {
+        set_bits(t.x_i, d * PosT::width, PosT::width, raw(p->x[d]));
+        set_bits(t.xb_i, d * PosT::width, PosT::width, raw(p->xb[d]));
+        set_bits(t.xg_i, d * PosT::width, PosT::width, raw(p->xg[d]));
+        set_bits(t.v_i, d * VelT::width, VelT::width, raw(p->v[d]));
+        set_bits(t.words_i, d * kWordBits, kWordBits, p->w[d]);
+      }
+      Expected e = reference(model_, *p);
+      e.due = sim_.cycle() + kStages;
+      queue_.push_back(e);
+      ++particles_;
+    }
+    sim_.tick();
+    return check();
+  }
+
+  // Waits until every particle in flight has left (bubbles in).
+  bool drain() {
+    while (!queue_.empty()) {
+      if (!step(nullptr)) return false;
+    }
+    return true;
+  }
+  // Asserts reset for two edges: particles in flight are dropped.
+  void reset() {
+    sim_.model().in_valid_i = 0;
+    sim_.reset();
+    queue_.clear();
+  }
+
+  long particles() const { return particles_; }
+  long compared() const { return compared_; }
+  long cycles_checked() const { return cycles_; }
+  const Coverage& coverage() const { return coverage_; }
+
+ private:
+  bool check() {
+    ++cycles_;
+    auto& t = sim_.model();
+    const bool due = !queue_.empty() && queue_.front().due == sim_.cycle();
+    if (!queue_.empty() && queue_.front().due < sim_.cycle()) {
+      ADD_FAILURE() << "bench: a particle was not checked";
+      return false;
+    }
+    if (static_cast<bool>(t.out_valid_o) != due) {
+      ADD_FAILURE() << "cycle " << sim_.cycle() << ": out_valid_o = " << int(t.out_valid_o)
+                    << ", expected " << due << " (latency " << kStages << " edges)";
+      return false;
+    }
+    if (!due) return true;
+    const Expected e = queue_.front();
+    queue_.pop_front();
+    ++compared_;
+    coverage_.add(e);
+    std::ostringstream diff;
+    if (t.out_idx_o != e.in.idx) {
+      diff << "out_idx_o = " << int(t.out_idx_o) << ", expected " << e.in.idx << " (tag pipeline)\n";
+    }
+    for (int d = 0; d < kDims && diff.str().empty(); ++d) {
+      const auto got = of_raw<VelT>(bits_of(t.v_o, d * VelT::width, VelT::width));
+      if (got != e.v[d])
+        diff << "v_o[" << d << "] = " << show(got) << ", expected " << show(e.v[d])
+             << " (stages 1-2, tva_eval_move)\n";
+    }
+    for (int j = 0; j < kH && diff.str().empty(); ++j) {
+      for (int i = 0; i < kW && diff.str().empty(); ++i) {
+        const int k = j * kW + i;
+        const auto got = of_raw<TorqueT>(bits_of(t.u_o, k * TorqueT::width, TorqueT::width));
+        if (got != e.u.t[j][i])
+          diff << "u_o(j=" << j << ", i=" << i << ") = " << show(got) << ", expected "
+               << show(e.u.t[j][i]) << " (stages 1-2 move, 3 coords -> torques, 4-"
+               << 3 + Cfg::repair_passes << " repair; see the intermediates below)\n";
+      }
+    }
+    for (int d = 0; d < kDims && diff.str().empty(); ++d) {
+      const auto got = of_raw<PosT>(bits_of(t.x_o, d * PosT::width, PosT::width));
+      if (got != e.x[d])
+        diff << "x_o[" << d << "] = " << show(got) << ", expected " << show(e.x[d])
+             << " (write-back, tva_eval_t2c after the last repair pass)\n";
+    }
+    if (diff.str().empty()) {
+      const auto got = of_raw<CostT>(bits_of(t.cost_o, 0, CostT::width));
+      if (got != e.cost)
+        diff << "cost_o = " << show(got) << ", expected " << show(e.cost)
+             << " (stages " << 4 + Cfg::repair_passes << "-" << kStages << ", tva_eval_cost)\n";
+    }
+    if (diff.str().empty()) return true;
+    ADD_FAILURE() << "cycle " << sim_.cycle() << " (particle sampled at edge "
+                  << sim_.cycle() - kStages + 1 << "): " << diff.str() << describe(e);
+    return false;
+  }
+
+  std::string describe(const Expected& e) const {
+    std::ostringstream s;
+    const FxModel& m = model_;
+    s << "model: tt_c " << show(m.tt_c) << ", mzr " << show(m.mzr) << "\n";
+    for (int i = 0; i < kW; ++i)
+      s << "  wheel " << i << ": phi " << show(m.phi[i]) << ", gamma " << show(m.gamma[i]) << ", gain "
+        << show(m.gain[i]) << ", klim " << show(m.klim[i]) << ", x0 " << show(m.x0[i]) << ", t_prev "
+        << show(m.t_prev[i]) << "\n";
+    s << "particle: mode " << mode_name(e.in.mode) << ", idx " << e.in.idx << "\n";
+    for (int d = 0; d < kDims; ++d) {
+      char w[16];
+      std::snprintf(w, sizeof w, "%08x", e.in.w[d]);
+      s << "  d " << d << ": x " << show(e.in.x[d]) << ", xb " << show(e.in.xb[d]) << ", xg "
+        << show(e.in.xg[d]) << ", v " << show(e.in.v[d]) << ", word " << w << " -> x' "
+        << show(e.xm[d]) << ", v' " << show(e.vm[d]) << "\n";
+    }
+    for (int k = 0; k <= Cfg::repair_passes; ++k) {
+      s << (k == 0 ? "plan after the box clamp:" : "plan after repair pass ") << (k == 0 ? "" : std::to_string(k) + ":");
+      for (int j = 0; j < kH; ++j)
+        for (int i = 0; i < kW; ++i) s << " " << e.plan[k].t[j][i].to_double();
+      s << "\n";
+    }
+    return s.str();
+  }
+
+  tva::rtl::Sim<Vtva_pso_eval> sim_;
+  FxModel model_{};
+  std::deque<Expected> queue_;
+  Coverage coverage_;
+  long particles_ = 0, compared_ = 0, cycles_ = 0;
+};
+
+// ------------------------------------------------------------------ stimuli
+template <class T>
+T uniform_raw(std::mt19937_64& g) {
+  return of_raw<T>(g());
+}
+// Raw pattern value lo + k (k may be negative), saturated to the type by construction of the
+// callers (they stay inside it).
+template <class T>
+T raw_plus(long long r, long long k) {
+  return from_raw<T>(r + k);
+}
+
+PosT random_pos(std::mt19937_64& g) {
+  const long long lo = Cfg::pos_lo_raw, hi = Cfg::pos_hi_raw;
+  std::uniform_int_distribution<int> cat(0, 99);
+  const int c = cat(g);
+  if (c < 50) return from_raw<PosT>(std::uniform_int_distribution<long long>(lo, hi)(g));
+  if (c < 65) return uniform_raw<PosT>(g);
+  if (c < 80) {
+    const long long k = std::uniform_int_distribution<long long>(-64, 64)(g);
+    return raw_plus<PosT>(g() & 1 ? hi : lo, k);
+  }
+  if (c < 90) {
+    switch (g() % 5) {
+      case 0: return from_raw<PosT>(lo);
+      case 1: return from_raw<PosT>(hi);
+      case 2: return PosT(0);
+      case 3: return type_min<PosT>();
+      default: return type_max<PosT>();
+    }
+  }
+  return from_raw<PosT>(std::uniform_int_distribution<long long>(-512, 512)(g));
+}
+
+VelT random_vel(std::mt19937_64& g) {
+  const long long vm = Cfg::vmax_raw;
+  std::uniform_int_distribution<int> cat(0, 99);
+  const int c = cat(g);
+  if (c < 50) return from_raw<VelT>(std::uniform_int_distribution<long long>(-vm, vm)(g));
+  if (c < 65) return uniform_raw<VelT>(g);
+  if (c < 80) {
+    const long long k = std::uniform_int_distribution<long long>(-64, 64)(g);
+    return raw_plus<VelT>(g() & 1 ? vm : -vm, k);
+  }
+  if (c < 90) {
+    switch (g() % 5) {
+      case 0: return from_raw<VelT>(vm);
+      case 1: return from_raw<VelT>(-vm);
+      case 2: return VelT(0);
+      case 3: return type_min<VelT>();
+      default: return type_max<VelT>();
+    }
+  }
+  return from_raw<VelT>(std::uniform_int_distribution<long long>(-512, 512)(g));
+}
+
+std::uint32_t random_word(std::mt19937_64& g) {
+  static constexpr std::array<std::uint32_t, 8> kEdges{0u,          0xffffffffu, 0xffff0000u, 0x0000ffffu,
+                                                       0x80008000u, 0x7fff7fffu, 0x00010001u, 0xfffefffeu};
+  if (g() % 100 < 85) return static_cast<std::uint32_t>(g());
+  return kEdges[g() % kEdges.size()];
+}
+
+// A warm-start-like position: torques_to_coords of a plan (random in the box, t_prev or SCA held).
+void warm_coords(const FxModel& m, std::mt19937_64& g, PosT x[kDims]) {
+  const int kind = static_cast<int>(g() % 3);
+  const long long te = Cfg::te_max_raw;
+  for (int j = 0; j < kH; ++j) {
+    TorqueT t[kW];
+    for (int i = 0; i < kW; ++i) {
+      if (kind == 0) t[i] = from_raw<TorqueT>(std::uniform_int_distribution<long long>(-te, te)(g));
+      else if (kind == 1) t[i] = m.t_prev[i];
+      else t[i] = m.sca[i];
+    }
+    torques_to_coords<Cfg>(t, x[3 * j], x[3 * j + 1], x[3 * j + 2]);
+  }
+}
+
+// raw + k saturated to the type T (a neighbour of a value).
+template <class T>
+T near(const T& v, long long k) {
+  const long long r = static_cast<long long>(v.template slc<T::width>(0).to_int64()) + k;
+  const long long top = (1LL << (T::width - 1)) - 1;
+  return from_raw<T>(r > top ? top : (r < -top - 1 ? -top - 1 : r));
+}
+
+Particle random_particle(const FxModel& m, std::mt19937_64& g, unsigned idx) {
+  Particle p;
+  const int c = static_cast<int>(g() % 100);
+  p.mode = c < 70 ? kMove : (c < 85 ? kInitRandom : kInitGiven);
+  p.idx = idx & ((1u << kIdxBits) - 1);
+  // Half of the particles as in a converging swarm: bests near the position, small velocity
+  // (the velocity is then rarely clamped and its rounding is exercised).
+  const bool converging = g() % 2 == 0;
+  static constexpr std::array<long long, 4> kSpread{8, 128, 2048, 20000};
+  const long long spread = kSpread[g() % kSpread.size()];
+  std::uniform_int_distribution<long long> off(-spread, spread);
+  for (int d = 0; d < kDims; ++d) {
+    p.x[d] = random_pos(g);
+    p.w[d] = random_word(g);
+    if (converging) {
+      p.xb[d] = near(p.x[d], off(g));
+      p.xg[d] = near(p.x[d], off(g));
+      p.v[d] = near(VelT(0), off(g));
+    } else {
+      p.xb[d] = random_pos(g);
+      p.xg[d] = random_pos(g);
+      p.v[d] = random_vel(g);
+    }
+  }
+  if (p.mode == kInitGiven && g() % 2) warm_coords(m, g, p.x);
+  return p;
+}
+
+// Requests at the edges of the validated range and beyond it (the quantiser saturates).
+std::vector<AllocRequest> edge_requests(std::size_t n, std::uint64_t seed) {
+  const VehicleParams vp{};
+  std::vector<AllocRequest> base = realistic_requests(n, seed, vp);
+  std::mt19937_64 g(seed + 1);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const double te = vp.te_max;
+  const double fz_max = Cfg::fz_max;
+  for (std::size_t k = 0; k < base.size(); ++k) {
+    AllocRequest& r = base[k];
+    const double sgn = (g() & 1) ? 1.0 : -1.0;
+    const int cat = static_cast<int>(k % 8);
+    if (cat == 0 || cat == 6) r.tt = sgn * 4.0 * te + (k % 16 < 8 ? 0.0 : sgn * 600.0 * U(g));
+    if (cat == 1 || cat == 6)
+      for (int i = 0; i < kW; ++i) r.t_prev[i] = ((g() & 1) ? 1.0 : -1.0) * (g() % 2 ? te : te + 200.0 * U(g));
+    if (cat == 2 || cat == 6) r.mz_ref = sgn * (20000.0 + 30000.0 * U(g));
+    if (cat == 3 || cat == 6) r.mu = 0.01 + 0.09 * U(g);
+    if (cat == 4 || cat == 6) r.v = (g() % 2) ? 0.0 : 0.5 * U(g);
+    if (cat == 5) {
+      for (int i = 0; i < kW; ++i) r.kappa[i] = ((g() & 1) ? 1.0 : -1.0) * (4.0 + U(g));
+      r.fz[g() % kW] = 0.0;
+      r.fz[g() % kW] = fz_max;
+    }
+    if (cat == 7) {
+      r.tt = 0.0;
+      r.mz_ref = 0.0;
+      for (int i = 0; i < kW; ++i) {
+        r.t_prev[i] = 0.0;
+        r.kappa[i] = 0.0;
+      }
+    }
+  }
+  return base;
+}
+
+// A model with every field over its full type range (or at an extreme): the cost's saturation
+// paths (slip state, Mz error, CostT) that a set-up model never reaches.
+FxModel synthetic_model(std::mt19937_64& g) {
+  FxModel m = setup_model<Cfg>(quantise_request<Cfg>(realistic_requests(1, g(), VehicleParams{})[0]));
+  auto pick = [&](auto& field) {
+    using T = std::remove_reference_t<decltype(field)>;
+    switch (g() % 4) {
+      case 0: field = type_max<T>(); break;
+      case 1: field = type_min<T>(); break;
+      default: field = uniform_raw<T>(g); break;
+    }
+  };
+  for (int i = 0; i < kW; ++i) {
+    pick(m.phi[i]);
+    pick(m.gamma[i]);
+    pick(m.gain[i]);
+    pick(m.klim[i]);
+    pick(m.x0[i]);
+    pick(m.t_prev[i]);
+  }
+  pick(m.tt_c);
+  pick(m.mzr);
+  return m;
+}
+
+// Streams `per_model` particles per model, one per clock, then drains before the next model.
+void run_models(EvalBench& b, const std::vector<FxModel>& models, int per_model, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  unsigned idx = 0;
+  for (const FxModel& m : models) {
+    b.set_model(m);
+    for (int k = 0; k < per_model; ++k) {
+      const Particle p = random_particle(m, g, idx++);
+      ASSERT_TRUE(b.step(&p));
+    }
+    ASSERT_TRUE(b.drain());
+  }
+}
+
+std::vector<FxModel> models_of(const std::vector<AllocRequest>& reqs) {
+  std::vector<FxModel> out;
+  for (const AllocRequest& r : reqs) out.push_back(setup_model<Cfg>(quantise_request<Cfg>(r)));
+  return out;
+}
+
+// ------------------------------------------------------------------ tests
+TEST(RtlEval, ThreeSinglePassesAreTheRepair) {
+  // The failure report's per-pass plans come from repair<OnePassCfg>; they must be the passes.
+  std::mt19937_64 g(3);
+  const long long te = Cfg::te_max_raw;
+  for (int k = 0; k < 20000; ++k) {
+    const Cfg::TotalT tt = from_raw<Cfg::TotalT>(std::uniform_int_distribution<long long>(-Cfg::tt_max_raw, Cfg::tt_max_raw)(g));
+    TorqueT a[kW], b[kW];
+    for (int i = 0; i < kW; ++i) a[i] = b[i] = from_raw<TorqueT>(std::uniform_int_distribution<long long>(-te, te)(g));
+    repair<Cfg>(tt, a);
+    for (int p = 0; p < Cfg::repair_passes; ++p) repair<OnePassCfg>(tt, b);
+    for (int i = 0; i < kW; ++i) ASSERT_EQ(a[i], b[i]);
+  }
+}
+
+TEST(RtlEval, RealisticModelsEveryClock) {
+  EvalBench b;
+  const auto models = models_of(realistic_requests(400, 2024, VehicleParams{}));
+  run_models(b, models, 400, 1);
+  std::printf("realistic: %zu models, %ld particles compared, %ld cycles checked\n", models.size(),
+              b.compared(), b.cycles_checked());
+  EXPECT_EQ(b.compared(), 400L * 400L);
+  b.coverage().print("realistic");
+  EXPECT_GT(b.coverage().pass_active[Cfg::repair_passes], 0);
+}
+
+TEST(RtlEval, EdgeCaseModelsEveryClock) {
+  EvalBench b;
+  const auto models = models_of(edge_requests(160, 77));
+  run_models(b, models, 300, 2);
+  std::printf("edge cases: %zu models, %ld particles compared, %ld cycles checked\n", models.size(),
+              b.compared(), b.cycles_checked());
+  EXPECT_EQ(b.compared(), 160L * 300L);
+  b.coverage().print("edge cases");
+  EXPECT_GT(b.coverage().pass_active[Cfg::repair_passes], 0);
+}
+
+TEST(RtlEval, SyntheticFullRangeModels) {
+  EvalBench b;
+  std::mt19937_64 g(5);
+  std::vector<FxModel> models;
+  for (int k = 0; k < 60; ++k) models.push_back(synthetic_model(g));
+  run_models(b, models, 300, 3);
+  std::printf("synthetic: %zu models, %ld particles compared, %ld cycles checked\n", models.size(),
+              b.compared(), b.cycles_checked());
+  EXPECT_EQ(b.compared(), 60L * 300L);
+  b.coverage().print("synthetic");
+  EXPECT_GT(b.coverage().cost_saturated, 0);
+}
+
+TEST(RtlEval, BubblesResetAndExactLatency) {
+  EvalBench b;
+  std::mt19937_64 g(9);
+  const auto models = models_of(realistic_requests(20, 31, VehicleParams{}));
+  unsigned idx = 0;
+  for (std::size_t n = 0; n < models.size(); ++n) {
+    b.set_model(models[n]);
+    // one particle alone: out_valid_o rises exactly EvalLatency - 1 edges after its edge
+    {
+      const Particle p = random_particle(models[n], g, idx++);
+      ASSERT_TRUE(b.step(&p));
+      ASSERT_TRUE(b.drain());
+    }
+    for (int k = 0; k < 400; ++k) {
+      const bool bubble = g() % 5 == 0;
+      const Particle p = random_particle(models[n], g, static_cast<unsigned>(g()));
+      ASSERT_TRUE(b.step(bubble ? nullptr : &p));
+      if (n % 4 == 3 && k == 200) b.reset();  // drops the particles in flight
+    }
+    ASSERT_TRUE(b.drain());
+  }
+  std::printf("bubbles and reset: %ld particles compared, %ld cycles checked\n", b.compared(),
+              b.cycles_checked());
+}
+
+}  // namespace

@@ -30,19 +30,25 @@ namespace tva::rtl {
 template <class Model>
 class Sim {
  public:
-  // `name` names the trace file; tracing is on when the environment variable TVA_FST names a
-  // folder (created if missing).
-  explicit Sim(const std::string& name) : ctx_(std::make_unique<VerilatedContext>()) {
+  // `name` names the trace file; tracing is on when `fst_path` is given (that file) or else when
+  // the environment variable TVA_FST names a folder (created if missing; file <name>.fst there).
+  explicit Sim(const std::string& name, const std::string& fst_path = {})
+      : ctx_(std::make_unique<VerilatedContext>()) {
     ctx_->debug(0);
     ctx_->randReset(0);
-    const char* dir = std::getenv("TVA_FST");
-    if (dir && *dir) ctx_->traceEverOn(true);
+    std::filesystem::path file;
+    if (!fst_path.empty()) {
+      file = fst_path;
+    } else if (const char* dir = std::getenv("TVA_FST"); dir && *dir) {
+      file = std::filesystem::path(dir) / (name + ".fst");
+    }
+    if (!file.empty()) ctx_->traceEverOn(true);
     top_ = std::make_unique<Model>(ctx_.get(), "TOP");
-    if (dir && *dir) {
-      std::filesystem::create_directories(dir);
+    if (!file.empty()) {
+      if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
       trace_ = std::make_unique<VerilatedFstC>();
       top_->trace(trace_.get(), 99);
-      trace_->open((std::filesystem::path(dir) / (name + ".fst")).c_str());
+      trace_->open(file.c_str());
     }
     top_->clk_i = 0;
     top_->rst_ni = 1;

@@ -1,0 +1,12 @@
+# rtl/arith: pipelined fixed-point units of the set-up (README.md). The units are parameterised
+# (input and output formats), so their Verilator tops are the wrappers in tests/rtl/arith/.
+# TVA_RTL_ARITH_SOURCES lists the sources in compile order (after the package), including the
+# generated ROMs, for the parts that instantiate the units.
+set(TVA_RTL_ARITH_SOURCES
+    ${TVA_RTL_GEN_DIR}/tva_fx_exp2_rom.sv
+    ${TVA_RTL_GEN_DIR}/tva_fx_recip_seed_rom.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_recip.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_exp2_frac.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_exp_neg.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_exp_small.sv
+    CACHE INTERNAL "rtl/arith sources")

@@ -1,0 +1,529 @@
+// tva_setup.sv - per-solve model set-up of the allocator: FxModelT from a request, bit for bit
+// as hls/alloc/pso_mpc.hpp setup_model() (eq. (10) stiffness, slip limit, Phi, Gamma, yaw-moment
+// gains, clamps, and the SCA warm start of sca_allocation()).
+//
+// Use: drive the request fields and start_i = 1 for one clock while idle; that edge (edge 1) is
+// the request register. done_o pulses for one clock after edge tva_cfg_pkg::SetupCycles; from
+// then on the outputs hold the model until the next accepted start_i (the swarm reads them for a
+// whole solve). start_i while a set-up is running is ignored. Flat vectors: element k of a
+// wheel vector at [k*W +: W], wheels FL FR RL RR.
+//
+// Schedule (hls/alloc/cycle_model.hpp setup_cycles() states the same): the four wheels stream
+// through one pipeline one clock apart; stage s of wheel i is written at edge 1 + s + i. Every
+// product stage is one register (tva_cfg_pkg::MulLatency = 1); the reciprocal and exp units
+// (rtl/arith, II = 1) take RecipLatency / ExpLatency stages:
+//   StDfz            dfz = Fz / Fz0 - 1
+//   StArg            arg = pkx3 dfz (into exp_small), lin = pkx1 + pkx2 dfz
+//   StE = StArg + E  exp(arg) out of the unit (lin delayed to meet it)
+//   StH              h = lin exp(arg);  1/h issues
+//   StCk             Ck = Fz h -> ck_o;  coef = c1 + c2 (kappa + 1)
+//   StP              coef Ck (exact);  gain = +-(d/2) Ck -> gain_o
+//   StY              y = coef Ck / V;  exp(-y) and 1/y issue
+//   StPhiO           Phi = PhiT(exp(-y)) -> phi_o
+//   StKl             klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
+//   StSer            y^2, y^3 of the series (y < 2^SmallYLog2), beside exp(-y) and 1/y
+//   StG              g = series or (1 - exp(-y)) / y
+//   StGamma          Gamma = b Ts g -> gamma_o; wheel Wheels-1 here at edge SetupCycles
+// 1/V (its own reciprocal unit, from the request register), b Ts = BTsCoef / V, the clamps of
+// Tt and t_prev, x0, Mz_ref [kNm] and the SCA warm start are computed once per request beside
+// the wheel pipeline.
+`default_nettype none
+
+// Port widths are parameters with the package's values as defaults (do not override them):
+// tva_cfg_pkg:: names in a port list make Verilator 5.006 -Wall report every unused package
+// parameter.
+module tva_setup #(
+  parameter int Wheels    = tva_cfg_pkg::Wheels,
+  parameter int KappaW    = tva_cfg_pkg::KappaW,
+  parameter int FzW       = tva_cfg_pkg::FzW,
+  parameter int MuW       = tva_cfg_pkg::MuW,
+  parameter int SpeedW    = tva_cfg_pkg::SpeedW,
+  parameter int MzRefW    = tva_cfg_pkg::MzRefW,
+  parameter int TotalW    = tva_cfg_pkg::TotalW,
+  parameter int TorqueW   = tva_cfg_pkg::TorqueW,
+  parameter int PhiW      = tva_cfg_pkg::PhiW,
+  parameter int GammaW    = tva_cfg_pkg::GammaW,
+  parameter int GainW     = tva_cfg_pkg::GainW,
+  parameter int KlimW     = tva_cfg_pkg::KlimW,
+  parameter int SlipW     = tva_cfg_pkg::SlipW,
+  parameter int CkW       = tva_cfg_pkg::CkW,
+  parameter int MzW       = tva_cfg_pkg::MzW,
+  parameter int InvSpeedW = tva_cfg_pkg::InvSpeedW,
+  parameter int StatusW   = tva_cfg_pkg::StatusW
+) (
+  input  logic                      clk_i,
+  input  logic                      rst_ni,
+  input  logic                      start_i,   // sample the request (ignored while running)
+  input  logic [Wheels*KappaW-1:0]  kappa_i,
+  input  logic [Wheels*FzW-1:0]     fz_i,
+  input  logic [MuW-1:0]            mu_i,
+  input  logic [SpeedW-1:0]         v_i,
+  input  logic [MzRefW-1:0]         mzref_i,
+  input  logic [TotalW-1:0]         tt_i,
+  input  logic [Wheels*TorqueW-1:0] tprev_i,
+  output logic                      done_o,    // one-clock pulse: the model below is valid
+  output logic [Wheels*PhiW-1:0]    phi_o,
+  output logic [Wheels*GammaW-1:0]  gamma_o,
+  output logic [Wheels*GainW-1:0]   gain_o,
+  output logic [Wheels*KlimW-1:0]   klim_o,
+  output logic [Wheels*SlipW-1:0]   x0_o,
+  output logic [Wheels*CkW-1:0]     ck_o,
+  output logic [Wheels*TorqueW-1:0] tprev_o,   // t_prev clamped to +-Te_max
+  output logic [TotalW-1:0]         ttc_o,     // Tt clamped to +-4 Te_max
+  output logic [MzW-1:0]            mzr_o,     // Mz_ref [kNm]
+  output logic [InvSpeedW-1:0]      inv_v_o,
+  output logic [StatusW-1:0]        status_o,  // 1 = Tt clamped
+  output logic [Wheels*TorqueW-1:0] sca_o      // SCA warm start
+);
+  // ---------------------------------------------------------------- names from the package
+  localparam int KappaF = tva_cfg_pkg::KappaF;
+  localparam int FzF = tva_cfg_pkg::FzF;
+  localparam int DfzW = tva_cfg_pkg::DfzW;
+  localparam int DfzF = tva_cfg_pkg::DfzF;
+  localparam int LinW = tva_cfg_pkg::LinW;
+  localparam int LinF = tva_cfg_pkg::LinF;
+  localparam int ExpArgW = tva_cfg_pkg::ExpArgW;
+  localparam int ExpSmallW = tva_cfg_pkg::ExpSmallW;
+  localparam int HW = tva_cfg_pkg::HW;
+  localparam int HF = tva_cfg_pkg::HF;
+  localparam int CkF = tva_cfg_pkg::CkF;
+  localparam int CoefW = tva_cfg_pkg::ATsCoefW;
+  localparam int CoefF = tva_cfg_pkg::ATsCoefF;
+  localparam int YW = tva_cfg_pkg::YW;
+  localparam int YF = tva_cfg_pkg::YF;
+  localparam int PhiWideW = tva_cfg_pkg::PhiWideW;
+  localparam int PhiWideF = tva_cfg_pkg::PhiWideF;
+  localparam int InvYW = tva_cfg_pkg::InvYW;
+  localparam int InvHW = tva_cfg_pkg::InvHW;
+  localparam int GRatioW = tva_cfg_pkg::GRatioW;
+  localparam int GRatioF = tva_cfg_pkg::GRatioF;
+  localparam int BTsW = tva_cfg_pkg::BTsW;
+  localparam int InvSpeedF = tva_cfg_pkg::InvSpeedF;
+  localparam int Y2W = tva_cfg_pkg::SerY2W;
+  localparam int Y2F = tva_cfg_pkg::SerY2F;
+  localparam int Y3W = tva_cfg_pkg::SerY3W;
+  localparam int Y3F = tva_cfg_pkg::SerY3F;
+
+  // Package constants used in logic, as local copies (a tva_cfg_pkg:: constant in an expression
+  // makes Verilator 5.006 -Wall report every unused package parameter).
+  localparam logic [tva_cfg_pkg::ATsC1W-1:0] ATsC1 = tva_cfg_pkg::ATsC1Raw;
+  localparam logic [tva_cfg_pkg::ATsC2W-1:0] ATsC2 = tva_cfg_pkg::ATsC2Raw;
+  localparam logic [tva_cfg_pkg::BTsCoefW-1:0] BTsCoef = tva_cfg_pkg::BTsCoefRaw;
+  localparam logic [tva_cfg_pkg::HalfTrackW-1:0] HalfTrack = tva_cfg_pkg::HalfTrackRaw;
+  localparam logic [tva_cfg_pkg::InvFz0W-1:0] InvFz0 = tva_cfg_pkg::InvFz0Raw;
+  localparam logic [tva_cfg_pkg::InvScaleW-1:0] InvScale = tva_cfg_pkg::InvScaleRaw;
+  localparam logic [KlimW-1:0] KappaMax = tva_cfg_pkg::KappaMaxRaw;
+  localparam logic [tva_cfg_pkg::Pkx1W-1:0] Pkx1 = tva_cfg_pkg::Pkx1Raw;
+  localparam logic [tva_cfg_pkg::Pkx2W-1:0] Pkx2 = tva_cfg_pkg::Pkx2Raw;
+  localparam logic [tva_cfg_pkg::Pkx3W-1:0] Pkx3 = tva_cfg_pkg::Pkx3Raw;
+  localparam logic [Wheels-1:0] RightWheels = tva_cfg_pkg::RightWheels;
+  localparam logic [tva_cfg_pkg::SerSixthW-1:0] SerSixth = tva_cfg_pkg::SerSixthRaw;
+  localparam logic [tva_cfg_pkg::SerTwentyFourthW-1:0] SerTwentyFourth = tva_cfg_pkg::SerTwentyFourthRaw;
+  localparam logic [TorqueW-1:0] TeMax = tva_cfg_pkg::TeMaxRaw;
+  localparam logic [TotalW-1:0] TtMax = tva_cfg_pkg::TtMaxRaw;
+  localparam logic [SpeedW-1:0] VMin = tva_cfg_pkg::VMinRaw;
+
+  // ---------------------------------------------------------------- schedule
+  localparam int ExpLat = tva_cfg_pkg::ExpLatency;
+  localparam int RecLat = tva_cfg_pkg::RecipLatency;
+  localparam int GLat = (ExpLat > RecLat) ? ExpLat : RecLat;  // exp(-y) and 1/y side by side
+  localparam int StDfz = 1;
+  localparam int StArg = StDfz + 1;
+  localparam int StE = StArg + ExpLat;
+  localparam int StH = StE + 1;
+  localparam int StCk = StH + 1;
+  localparam int StP = StCk + 1;
+  localparam int StY = StP + 1;
+  localparam int StPhiO = StY + ExpLat + 1;
+  localparam int StKl = StH + RecLat + 1;
+  localparam int StSer = StY + GLat;
+  localparam int StG = StSer + 1;
+  localparam int StGamma = StG + 1;
+  // Last edge: wheel Wheels-1 leaves StGamma. Equals tva_cfg_pkg::SetupCycles (the bench checks
+  // done_o against it; hls/alloc/cycle_model.hpp derives it the same way).
+  localparam int LastEdge = StGamma + Wheels;
+  localparam int CntW = $clog2(LastEdge + 1);
+  localparam int WIdxW = $clog2(Wheels);
+
+  if (LastEdge != tva_cfg_pkg::SetupCycles) begin : g_check_schedule
+    $error("tva_setup: schedule differs from tva_cfg_pkg::SetupCycles (hls/alloc/cycle_model.hpp)");
+  end
+  if (tva_cfg_pkg::MulLatency != 1 || 1 + RecLat > StY) begin : g_check_latency
+    $error("tva_setup: written for one-register products and 1/V ready before wheel 0's y");
+  end
+
+  // ---------------------------------------------------------------- control
+  // cyc_q = number of the last edge of the running set-up (1 = request register), 0 when idle.
+  logic [CntW-1:0] cyc_d, cyc_q;
+  logic            done_d, done_q;
+  logic            load;
+
+  always_comb begin
+    cyc_d = cyc_q;
+    done_d = 1'b0;
+    load = 1'b0;
+    if (cyc_q == '0) begin
+      if (start_i) begin
+        load = 1'b1;
+        cyc_d = CntW'(1);
+      end
+    end else if (cyc_q == CntW'(LastEdge - 1)) begin
+      cyc_d = '0;
+      done_d = 1'b1;
+    end else begin
+      cyc_d = cyc_q + CntW'(1);
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      cyc_q <= '0;
+      done_q <= 1'b0;
+    end else begin
+      cyc_q <= cyc_d;
+      done_q <= done_d;
+    end
+  end
+  assign done_o = done_q;
+
+  // Wheel handled by the logic in front of stage s: the one written at edge cyc_q + 1 = 1 + s + i.
+  function automatic logic [WIdxW-1:0] wheel_at(input logic [CntW-1:0] cyc, input logic [CntW-1:0] stage);
+    wheel_at = WIdxW'(cyc - stage);
+  endfunction
+  // Stage s writes wheel w at the coming edge.
+  function automatic logic writes(input logic [CntW-1:0] cyc, input int stage, input int w);
+    writes = cyc == CntW'(stage + w);
+  endfunction
+
+  // ---------------------------------------------------------------- request register
+  logic [Wheels*KappaW-1:0]  req_kappa_q;
+  logic [Wheels*FzW-1:0]     req_fz_q;
+  logic [MuW-1:0]    req_mu_q;
+  logic [SpeedW-1:0] req_v_q;
+  logic [MzRefW-1:0] req_mzref_q;
+  logic [TotalW-1:0]         req_tt_q;
+  logic [Wheels*TorqueW-1:0] req_tprev_q;
+
+  always_ff @(posedge clk_i) begin
+    if (load) begin
+      req_kappa_q <= kappa_i;
+      req_fz_q <= fz_i;
+      req_mu_q <= mu_i;
+      req_v_q <= v_i;
+      req_mzref_q <= mzref_i;
+      req_tt_q <= tt_i;
+      req_tprev_q <= tprev_i;
+    end
+  end
+
+  // ---------------------------------------------------------------- once per request
+  // V = max(v, v_min); 1/V on its own reciprocal unit (valid from edge 1 + RecLat on).
+  logic [SpeedW-1:0] v_c;
+  logic [InvSpeedW-1:0]           inv_v;
+  assign v_c = (req_v_q < VMin) ? VMin : req_v_q;
+  tva_fx_recip #(.InW(SpeedW), .InF(tva_cfg_pkg::SpeedF), .OutW(InvSpeedW), .OutF(InvSpeedF))
+    u_recip_v (.clk_i(clk_i), .x_i(v_c), .y_o(inv_v));
+
+  // b Ts = BTsCoef / V (product rule: F = BTsCoefF + InvSpeedF), free-running from the unit.
+  localparam int BtsPW = tva_cfg_pkg::BTsCoefW + InvSpeedW;
+  localparam int BtsPF = tva_cfg_pkg::BTsCoefF + InvSpeedF;
+  logic [BtsPW-1:0] bts_p;
+  logic [BTsW-1:0]  bts_d, bts_q;
+  tva_setup_mul #(.AW(tva_cfg_pkg::BTsCoefW), .AS(0), .BW(InvSpeedW), .BS(0)) u_bts_mul (
+    .a_i(BTsCoef), .b_i(inv_v), .p_o(bts_p));
+  tva_setup_quant #(.InW(BtsPW), .InS(0), .Drop(BtsPF - tva_cfg_pkg::BTsF), .OutW(BTsW), .OutS(0), .Sat(1))
+    u_bts_q (.in_i(bts_p), .out_o(bts_d));
+  always_ff @(posedge clk_i) bts_q <= bts_d;
+
+  // Tt clamp and status, t_prev clamp, x0, Mz_ref in kNm: written at edge 2.
+  logic [TotalW-1:0]                 ttc_d;
+  logic [StatusW-1:0]   status_d;
+  logic [Wheels*TorqueW-1:0]         tprev_d;
+  logic [Wheels*SlipW-1:0]           x0_d;
+  localparam int MzPW = MzRefW + tva_cfg_pkg::InvScaleW;
+  localparam int MzPF = tva_cfg_pkg::MzRefF + tva_cfg_pkg::InvScaleF;
+  logic [MzPW-1:0]                   mzr_p;
+  logic [MzW-1:0]       mzr_d;
+
+  always_comb begin
+    ttc_d = req_tt_q;
+    status_d = '0;
+    if (signed'(req_tt_q) > signed'(TtMax)) begin
+      ttc_d = TtMax;
+      status_d = StatusW'(1);
+    end else if (signed'(req_tt_q) < -signed'(TtMax)) begin
+      ttc_d = TotalW'(-signed'(TtMax));
+      status_d = StatusW'(1);
+    end
+  end
+
+  for (genvar i = 0; i < Wheels; i++) begin : g_req_wheel
+    logic signed [TorqueW-1:0] tp;
+    assign tp = signed'(req_tprev_q[i*TorqueW +: TorqueW]);
+    assign tprev_d[i*TorqueW +: TorqueW] =
+        (tp > signed'(TeMax)) ? TeMax
+      : ((tp < -signed'(TeMax)) ? TorqueW'(-signed'(TeMax)) : TorqueW'(tp));
+    tva_setup_quant #(.InW(KappaW), .InS(1), .Drop(KappaF - tva_cfg_pkg::SlipF), .OutW(SlipW), .OutS(1), .Sat(1))
+      u_x0_q (.in_i(req_kappa_q[i*KappaW +: KappaW]), .out_o(x0_d[i*SlipW +: SlipW]));
+  end
+
+  tva_setup_mul #(.AW(MzRefW), .AS(1), .BW(tva_cfg_pkg::InvScaleW), .BS(0)) u_mzr_mul (
+    .a_i(req_mzref_q), .b_i(InvScale), .p_o(mzr_p));
+  tva_setup_quant #(.InW(MzPW), .InS(1), .Drop(MzPF - tva_cfg_pkg::MzF), .OutW(MzW), .OutS(1), .Sat(1))
+    u_mzr_q (.in_i(mzr_p), .out_o(mzr_d));
+
+  always_ff @(posedge clk_i) begin
+    if (writes(cyc_q, 1, 0)) begin
+      ttc_o <= ttc_d;
+      status_o <= status_d;
+      tprev_o <= tprev_d;
+      x0_o <= x0_d;
+      mzr_o <= mzr_d;
+    end
+    if (done_d) inv_v_o <= inv_v;
+  end
+
+  // SCA warm start from the clamped Tt (combinational ttc_d: valid while the request is held).
+  tva_setup_sca u_sca (.clk_i(clk_i), .ttc_i(ttc_d), .mzref_i(req_mzref_q), .sca_o(sca_o));
+
+  // ---------------------------------------------------------------- wheel pipeline
+  // Request fields of the wheel in front of a stage.
+  logic [WIdxW-1:0]  w_dfz, w_ck;
+  logic [FzW-1:0]    fz_dfz, fz_ck;
+  logic [KappaW-1:0] kappa_ck;
+  assign w_dfz = wheel_at(cyc_q, CntW'(StDfz));
+  assign w_ck = wheel_at(cyc_q, CntW'(StCk));
+  assign fz_dfz = req_fz_q[w_dfz*FzW +: FzW];
+  assign fz_ck = req_fz_q[w_ck*FzW +: FzW];
+  assign kappa_ck = req_kappa_q[w_ck*KappaW +: KappaW];
+
+  // ---- StDfz: dfz = Fz InvFz0 - 1 (product F = FzF + InvFz0F; minus one: two more bits, exact)
+  localparam int DfzPW = FzW + tva_cfg_pkg::InvFz0W;
+  localparam int DfzPF = FzF + tva_cfg_pkg::InvFz0F;
+  localparam int DfzSW = DfzPW + 2;
+  logic [DfzPW-1:0]        dfz_p;
+  logic signed [DfzSW-1:0] dfz_s;
+  logic [DfzW-1:0]         dfz_d, dfz_q;
+  tva_setup_mul #(.AW(FzW), .AS(0), .BW(tva_cfg_pkg::InvFz0W), .BS(0)) u_dfz_mul (
+    .a_i(fz_dfz), .b_i(InvFz0), .p_o(dfz_p));
+  assign dfz_s = signed'(DfzSW'(dfz_p)) - (DfzSW'(1) <<< DfzPF);
+  tva_setup_quant #(.InW(DfzSW), .InS(1), .Drop(DfzPF - DfzF), .OutW(DfzW), .OutS(1), .Sat(1)) u_dfz_q (
+    .in_i(dfz_s), .out_o(dfz_d));
+  always_ff @(posedge clk_i) dfz_q <= dfz_d;
+
+  // ---- StArg: arg = pkx3 dfz; lin = pkx1 + pkx2 dfz (pkx1 aligned to the product's fraction bits)
+  localparam int ArgPW = tva_cfg_pkg::Pkx3W + DfzW;
+  localparam int ArgPF = tva_cfg_pkg::Pkx3F + DfzF;
+  localparam int LinPW = tva_cfg_pkg::Pkx2W + DfzW;
+  localparam int LinPF = tva_cfg_pkg::Pkx2F + DfzF;
+  localparam int LinAl = LinPF - tva_cfg_pkg::Pkx1F;  // pkx1's left shift (>= 0)
+  localparam int LinSW = ((LinPW > tva_cfg_pkg::Pkx1W + LinAl) ? LinPW : tva_cfg_pkg::Pkx1W + LinAl) + 1;
+  logic [ArgPW-1:0]        arg_p;
+  logic [ExpArgW-1:0]      arg_d, arg_q;
+  logic [LinPW-1:0]        lin_p;
+  logic signed [LinSW-1:0] lin_s;
+  logic [LinW-1:0]         lin_d, lin_q;
+  tva_setup_mul #(.AW(tva_cfg_pkg::Pkx3W), .AS(1), .BW(DfzW), .BS(1)) u_arg_mul (
+    .a_i(Pkx3), .b_i(dfz_q), .p_o(arg_p));
+  tva_setup_quant #(.InW(ArgPW), .InS(1), .Drop(ArgPF - tva_cfg_pkg::ExpArgF), .OutW(ExpArgW), .OutS(1), .Sat(1))
+    u_arg_q (.in_i(arg_p), .out_o(arg_d));
+  tva_setup_mul #(.AW(tva_cfg_pkg::Pkx2W), .AS(1), .BW(DfzW), .BS(1)) u_lin_mul (
+    .a_i(Pkx2), .b_i(dfz_q), .p_o(lin_p));
+  assign lin_s = LinSW'(signed'(lin_p)) + (LinSW'(signed'(Pkx1)) <<< LinAl);
+  tva_setup_quant #(.InW(LinSW), .InS(1), .Drop(LinPF - LinF), .OutW(LinW), .OutS(0), .Sat(1)) u_lin_q (
+    .in_i(lin_s), .out_o(lin_d));
+  always_ff @(posedge clk_i) begin
+    arg_q <= arg_d;
+    lin_q <= lin_d;
+  end
+
+  // ---- StE: exp(arg) from the unit; lin delayed to meet it
+  logic [ExpSmallW-1:0] e_w;
+  logic [LinW-1:0]      lin_e;
+  tva_fx_exp_small #(.InW(ExpArgW), .InF(tva_cfg_pkg::ExpArgF), .OutW(ExpSmallW), .OutF(tva_cfg_pkg::ExpSmallF))
+    u_exp_small (.clk_i(clk_i), .x_i(arg_q), .y_o(e_w));
+  tva_setup_delay #(.W(LinW), .N(ExpLat)) u_lin_dly (.clk_i(clk_i), .d_i(lin_q), .q_o(lin_e));
+
+  // ---- StH: h = lin exp(arg)
+  localparam int HPW = LinW + ExpSmallW;
+  localparam int HPF = LinF + tva_cfg_pkg::ExpSmallF;
+  logic [HPW-1:0] h_p;
+  logic [HW-1:0]  h_d, h_q;
+  tva_setup_mul #(.AW(LinW), .AS(0), .BW(ExpSmallW), .BS(0)) u_h_mul (.a_i(lin_e), .b_i(e_w), .p_o(h_p));
+  tva_setup_quant #(.InW(HPW), .InS(0), .Drop(HPF - HF), .OutW(HW), .OutS(0), .Sat(1)) u_h_q (
+    .in_i(h_p), .out_o(h_d));
+  always_ff @(posedge clk_i) h_q <= h_d;
+
+  // ---- StCk: Ck = Fz h; coef = c1 + c2 (kappa + 1) (kappa + 1: one more bit, exact; c1 aligned
+  // to the product's fraction bits)
+  localparam int CkPW = FzW + HW;
+  localparam int CkPF = FzF + HF;
+  localparam int K1W = KappaW + 1;
+  localparam int C2PW = tva_cfg_pkg::ATsC2W + K1W;
+  localparam int C2PF = tva_cfg_pkg::ATsC2F + KappaF;
+  localparam int C1Al = C2PF - tva_cfg_pkg::ATsC1F;  // c1's left shift (>= 0)
+  localparam int CoefSW = ((C2PW > tva_cfg_pkg::ATsC1W + 1 + C1Al) ? C2PW : tva_cfg_pkg::ATsC1W + 1 + C1Al) + 1;
+  logic [CkPW-1:0]          ck_p;
+  logic [CkW-1:0]           ck_d, ck_q;
+  logic signed [K1W-1:0]    k1;
+  logic [C2PW-1:0]          c2_p;
+  logic signed [CoefSW-1:0] coef_s;
+  logic [CoefW-1:0]         coef_d, coef_q;
+  tva_setup_mul #(.AW(FzW), .AS(0), .BW(HW), .BS(0)) u_ck_mul (.a_i(fz_ck), .b_i(h_q), .p_o(ck_p));
+  tva_setup_quant #(.InW(CkPW), .InS(0), .Drop(CkPF - CkF), .OutW(CkW), .OutS(0), .Sat(1)) u_ck_q (
+    .in_i(ck_p), .out_o(ck_d));
+  assign k1 = K1W'(signed'(kappa_ck)) + (K1W'(1) <<< KappaF);
+  tva_setup_mul #(.AW(tva_cfg_pkg::ATsC2W), .AS(0), .BW(K1W), .BS(1)) u_c2_mul (
+    .a_i(ATsC2), .b_i(k1), .p_o(c2_p));
+  assign coef_s = CoefSW'(signed'(c2_p)) + (signed'(CoefSW'(ATsC1)) <<< C1Al);
+  tva_setup_quant #(.InW(CoefSW), .InS(1), .Drop(C2PF - CoefF), .OutW(CoefW), .OutS(0), .Sat(1)) u_coef_q (
+    .in_i(coef_s), .out_o(coef_d));
+  always_ff @(posedge clk_i) begin
+    ck_q <= ck_d;
+    coef_q <= coef_d;
+  end
+
+  // ---- 1/h (unit from StH) and StKl: kl = mu / h
+  localparam int KlPW = MuW + InvHW;
+  localparam int KlPF = tva_cfg_pkg::MuF + tva_cfg_pkg::InvHF;
+  logic [InvHW-1:0] inv_h;
+  logic [KlPW-1:0]  kl_p;
+  logic [KlimW-1:0] kl_d;
+  tva_fx_recip #(.InW(HW), .InF(HF), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF))
+    u_recip_h (.clk_i(clk_i), .x_i(h_q), .y_o(inv_h));
+  tva_setup_mul #(.AW(MuW), .AS(0), .BW(InvHW), .BS(0)) u_kl_mul (
+    .a_i(req_mu_q), .b_i(inv_h), .p_o(kl_p));
+  tva_setup_quant #(.InW(KlPW), .InS(0), .Drop(KlPF - tva_cfg_pkg::KlimF), .OutW(KlimW), .OutS(0), .Sat(1))
+    u_kl_q (.in_i(kl_p), .out_o(kl_d));
+
+  // ---- StP: coef Ck (exact); gain = (d/2) Ck, sign by wheel side
+  localparam int PPW = CoefW + CkW;
+  localparam int PPF = CoefF + CkF;
+  localparam int GnPW = tva_cfg_pkg::HalfTrackW + CkW;
+  localparam int GnPF = tva_cfg_pkg::HalfTrackF + CkF;
+  logic [PPW-1:0]   p_d, p_q;
+  logic [GnPW-1:0]  gn_p;
+  logic [GainW-1:0] gn_d;
+  tva_setup_mul #(.AW(CoefW), .AS(0), .BW(CkW), .BS(0)) u_p_mul (.a_i(coef_q), .b_i(ck_q), .p_o(p_d));
+  tva_setup_mul #(.AW(tva_cfg_pkg::HalfTrackW), .AS(0), .BW(CkW), .BS(0)) u_gn_mul (
+    .a_i(HalfTrack), .b_i(ck_q), .p_o(gn_p));
+  tva_setup_quant #(.InW(GnPW), .InS(0), .Drop(GnPF - tva_cfg_pkg::GainF), .OutW(GainW), .OutS(1), .Sat(1))
+    u_gn_q (.in_i(gn_p), .out_o(gn_d));
+  always_ff @(posedge clk_i) p_q <= p_d;
+
+  // ---- StY: y = (coef Ck) / V
+  localparam int YPW = PPW + InvSpeedW;
+  localparam int YPF = PPF + InvSpeedF;
+  logic [YPW-1:0] y_p;
+  logic [YW-1:0]  y_d, y_q;
+  tva_setup_mul #(.AW(PPW), .AS(0), .BW(InvSpeedW), .BS(0)) u_y_mul (.a_i(p_q), .b_i(inv_v), .p_o(y_p));
+  tva_setup_quant #(.InW(YPW), .InS(0), .Drop(YPF - YF), .OutW(YW), .OutS(0), .Sat(1)) u_y_q (
+    .in_i(y_p), .out_o(y_d));
+  always_ff @(posedge clk_i) y_q <= y_d;
+
+  // ---- exp(-y) and 1/y (units from StY), aligned to StSer
+  logic [PhiWideW-1:0] phi_w, phi_a;
+  logic [InvYW-1:0]    inv_y, inv_y_a;
+  logic [PhiW-1:0]     phi_d;
+  tva_fx_exp_neg #(.InW(YW), .InF(YF), .OutW(PhiWideW), .OutF(PhiWideF))
+    u_exp_neg (.clk_i(clk_i), .x_i(y_q), .y_o(phi_w));
+  tva_fx_recip #(.InW(YW), .InF(YF), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF))
+    u_recip_y (.clk_i(clk_i), .x_i(y_q), .y_o(inv_y));
+  tva_setup_delay #(.W(PhiWideW), .N(GLat - ExpLat)) u_phi_dly (.clk_i(clk_i), .d_i(phi_w), .q_o(phi_a));
+  tva_setup_delay #(.W(InvYW), .N(GLat - RecLat)) u_inv_y_dly (.clk_i(clk_i), .d_i(inv_y), .q_o(inv_y_a));
+  // StPhiO: Phi = PhiT(exp(-y))
+  tva_setup_quant #(.InW(PhiWideW), .InS(0), .Drop(PhiWideF - tva_cfg_pkg::PhiF), .OutW(PhiW), .OutS(0), .Sat(1))
+    u_phi_q (.in_i(phi_w), .out_o(phi_d));
+
+  // ---- series branch: y < 2^SmallYLog2 <=> the bits of y from YLoW up are zero; there y equals
+  // its low YLoW bits, so the series uses only those.
+  localparam int YLoW = YF + tva_cfg_pkg::SmallYLog2;
+  logic [YLoW:0]    ys_y, ys_a;  // {small, y[YLoW-1:0]}
+  logic [2*YLoW-1:0] y2_p;
+  logic [Y2W-1:0]    y2_d, y2_q;
+  logic [Y2W+YLoW-1:0] y3_p;
+  logic [Y3W-1:0]    y3_d, y3_q;
+  logic              small_q;
+  logic [YLoW-1:0]   ylo_q;
+  assign ys_y = {y_q[YW-1:YLoW] == '0, y_q[YLoW-1:0]};
+  tva_setup_delay #(.W(YLoW + 1), .N(GLat - 1)) u_ys_dly (.clk_i(clk_i), .d_i(ys_y), .q_o(ys_a));
+  // StSer: y2 = Y2T(y y) (RND, WRAP), y3 = Y3T(y2 y) (RND, WRAP)
+  tva_setup_mul #(.AW(YLoW), .AS(0), .BW(YLoW), .BS(0)) u_y2_mul (
+    .a_i(ys_a[YLoW-1:0]), .b_i(ys_a[YLoW-1:0]), .p_o(y2_p));
+  tva_setup_quant #(.InW(2 * YLoW), .InS(0), .Drop(2 * YF - Y2F), .OutW(Y2W), .OutS(0), .Sat(0)) u_y2_q (
+    .in_i(y2_p), .out_o(y2_d));
+  tva_setup_mul #(.AW(Y2W), .AS(0), .BW(YLoW), .BS(0)) u_y3_mul (
+    .a_i(y2_d), .b_i(ys_a[YLoW-1:0]), .p_o(y3_p));
+  tva_setup_quant #(.InW(Y2W + YLoW), .InS(0), .Drop(Y2F + YF - Y3F), .OutW(Y3W), .OutS(0), .Sat(0)) u_y3_q (
+    .in_i(y3_p), .out_o(y3_d));
+  always_ff @(posedge clk_i) begin
+    y2_q <= y2_d;
+    y3_q <= y3_d;
+    small_q <= ys_a[YLoW];
+    ylo_q <= ys_a[YLoW-1:0];
+  end
+
+  // ---- StG: g = 1 - y/2 + y2/6 - y3/24 (series, all terms aligned to SerF fraction bits, exact)
+  //           or (1 - exp(-y)) / y (1 - exp(-y): two more bits, signed, exact)
+  localparam int T1F = YF + 1;                                        // y * 1/2
+  localparam int T2F = Y2F + tva_cfg_pkg::SerSixthF;                   // y2 * 1/6
+  localparam int T3F = Y3F + tva_cfg_pkg::SerTwentyFourthF;            // y3 * 1/24
+  localparam int SerF12 = (T1F > T2F) ? T1F : T2F;
+  localparam int SerF = (SerF12 > T3F) ? SerF12 : T3F;
+  localparam int SerSW = SerF + 4;  // |terms| < 2, so SerF + 4 bits hold the sum exactly
+  localparam int T2PW = Y2W + tva_cfg_pkg::SerSixthW;
+  localparam int T3PW = Y3W + tva_cfg_pkg::SerTwentyFourthW;
+  localparam int OmpW = PhiWideW + 2;
+  localparam int GrPW = OmpW + InvYW;
+  localparam int GrPF = PhiWideF + tva_cfg_pkg::InvYF;
+  logic [T2PW-1:0]         t2_p;
+  logic [T3PW-1:0]         t3_p;
+  logic signed [SerSW-1:0] ser_s;
+  logic [GRatioW-1:0]      gs_d, gr_d, g_q;
+  logic signed [OmpW-1:0]  omp;
+  logic [GrPW-1:0]         gr_p;
+  tva_setup_mul #(.AW(Y2W), .AS(0), .BW(tva_cfg_pkg::SerSixthW), .BS(0)) u_t2_mul (
+    .a_i(y2_q), .b_i(SerSixth), .p_o(t2_p));
+  tva_setup_mul #(.AW(Y3W), .AS(0), .BW(tva_cfg_pkg::SerTwentyFourthW), .BS(0)) u_t3_mul (
+    .a_i(y3_q), .b_i(SerTwentyFourth), .p_o(t3_p));
+  assign ser_s = (SerSW'(1) <<< SerF)
+               - (signed'(SerSW'(ylo_q)) <<< (SerF - T1F))
+               + (signed'(SerSW'(t2_p)) <<< (SerF - T2F))
+               - (signed'(SerSW'(t3_p)) <<< (SerF - T3F));
+  tva_setup_quant #(.InW(SerSW), .InS(1), .Drop(SerF - GRatioF), .OutW(GRatioW), .OutS(0), .Sat(1)) u_gs_q (
+    .in_i(ser_s), .out_o(gs_d));
+  assign omp = (OmpW'(1) <<< PhiWideF) - signed'(OmpW'(phi_a));
+  tva_setup_mul #(.AW(OmpW), .AS(1), .BW(InvYW), .BS(0)) u_gr_mul (.a_i(omp), .b_i(inv_y_a), .p_o(gr_p));
+  tva_setup_quant #(.InW(GrPW), .InS(1), .Drop(GrPF - GRatioF), .OutW(GRatioW), .OutS(0), .Sat(1)) u_gr_q (
+    .in_i(gr_p), .out_o(gr_d));
+  always_ff @(posedge clk_i) g_q <= small_q ? gs_d : gr_d;
+
+  // ---- StGamma: Gamma = b Ts g
+  localparam int GmPW = BTsW + GRatioW;
+  localparam int GmPF = tva_cfg_pkg::BTsF + GRatioF;
+  logic [GmPW-1:0]   gm_p;
+  logic [GammaW-1:0] gamma_d;
+  tva_setup_mul #(.AW(BTsW), .AS(0), .BW(GRatioW), .BS(0)) u_gm_mul (.a_i(bts_q), .b_i(g_q), .p_o(gm_p));
+  tva_setup_quant #(.InW(GmPW), .InS(0), .Drop(GmPF - tva_cfg_pkg::GammaF), .OutW(GammaW), .OutS(0), .Sat(1))
+    u_gm_q (.in_i(gm_p), .out_o(gamma_d));
+
+  // ---------------------------------------------------------------- per-wheel output registers
+  for (genvar w = 0; w < Wheels; w++) begin : g_out
+    logic fz_zero;
+    assign fz_zero = req_fz_q[w*FzW +: FzW] == '0;
+    always_ff @(posedge clk_i) begin
+      if (writes(cyc_q, StCk, w)) ck_o[w*CkW +: CkW] <= ck_d;
+      if (writes(cyc_q, StP, w)) begin
+        // kWheelSide: right wheels +1, left wheels -1 (GainT(-gain) never saturates: gain >= 0)
+        gain_o[w*GainW +: GainW] <= RightWheels[w] ? gn_d : GainW'(-signed'(gn_d));
+      end
+      if (writes(cyc_q, StKl, w)) begin
+        klim_o[w*KlimW +: KlimW] <= (fz_zero || kl_d >= KappaMax) ? KappaMax : kl_d;
+      end
+      if (writes(cyc_q, StPhiO, w)) phi_o[w*PhiW +: PhiW] <= phi_d;
+      if (writes(cyc_q, StGamma, w)) gamma_o[w*GammaW +: GammaW] <= gamma_d;
+    end
+  end
+endmodule
+
+`default_nettype wire

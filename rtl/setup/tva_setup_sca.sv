@@ -1,0 +1,102 @@
+// tva_setup_sca.sv - SCA warm start of the set-up (hls/alloc/pso_mpc.hpp sca_allocation()), bit
+// for bit: D = Mz_ref Re / (2 d) (ScaDiff), common = Tt_c / 4, room = Te_max - |common|,
+// T_i = common +- min(|D|, room) (sign by wheel side and sgn D), clamped to +-Te_max.
+//
+// Latency 2 (rtl/README.md convention): ttc_i and mzref_i sampled at edge k give sca_o after
+// edge k + 1. Free-running datapath, no reset; the set-up holds its inputs for a whole solve.
+`default_nettype none
+
+// Port widths: parameters with the package's values (do not override; see tva_setup.sv).
+module tva_setup_sca #(
+  parameter int Wheels  = tva_cfg_pkg::Wheels,
+  parameter int TotalW  = tva_cfg_pkg::TotalW,
+  parameter int MzRefW  = tva_cfg_pkg::MzRefW,
+  parameter int TorqueW = tva_cfg_pkg::TorqueW
+) (
+  input  logic                      clk_i,
+  input  logic [TotalW-1:0]         ttc_i,    // Tt_c (clamped)
+  input  logic [MzRefW-1:0]         mzref_i,  // Mz_ref [Nm]
+  output logic [Wheels*TorqueW-1:0] sca_o
+);
+  localparam int TorqueF = tva_cfg_pkg::TorqueF;
+  localparam int DiffW = tva_cfg_pkg::ScaDiffW;
+  localparam int DiffF = tva_cfg_pkg::ScaDiffF;
+  localparam int DiffNW = DiffW + 1;  // -D: one more bit, exact
+  localparam int ComW = tva_cfg_pkg::ScaCommonW;
+  localparam int ComF = tva_cfg_pkg::ScaCommonF;
+  localparam int SumW = tva_cfg_pkg::ScaSumW;
+  localparam int SumF = tva_cfg_pkg::ScaSumF;
+  // Package constants used in logic, as local copies (a tva_cfg_pkg:: constant in an expression
+  // makes Verilator 5.006 -Wall report every unused package parameter).
+  localparam logic [Wheels-1:0] RightWheels = tva_cfg_pkg::RightWheels;
+  localparam logic [tva_cfg_pkg::ScaGainW-1:0] ScaGain = tva_cfg_pkg::ScaGainRaw;
+  localparam logic [TorqueW-1:0] TeMax = tva_cfg_pkg::TeMaxRaw;
+
+  // D = Mz_ref x ScaGain: product rule (W and F add).
+  localparam int DdPW = MzRefW + tva_cfg_pkg::ScaGainW;
+  localparam int DdPF = tva_cfg_pkg::MzRefF + tva_cfg_pkg::ScaGainF;
+  // room = Te_max - |common| with ComF fraction bits (Te_max aligned up from TorqueF), exact.
+  localparam int RoomW = ((TorqueW + ComF - TorqueF > ComW) ? TorqueW + ComF - TorqueF : ComW) + 1;
+  // |D| compared with room at DiffF fraction bits (DiffF >= ComF), exact.
+  localparam int CmpW = ((DiffW > RoomW + DiffF - ComF) ? DiffW : RoomW + DiffF - ComF) + 1;
+
+  // ---- stage 1: D rounded into ScaDiff; common = Tt_c / 4 = Tt_c's pattern with ComF = TotalF + 2
+  // fraction bits (ScaCommon is two bits wider than Total with the same integer bits).
+  logic [DdPW-1:0]  dd_p;
+  logic [DiffW-1:0] dd_d, dd_q;
+  logic [ComW-1:0]  com_q;
+
+  tva_setup_mul #(.AW(MzRefW), .AS(1), .BW(tva_cfg_pkg::ScaGainW), .BS(0)) u_dd_mul (
+    .a_i(mzref_i), .b_i(ScaGain), .p_o(dd_p));
+  tva_setup_quant #(.InW(DdPW), .InS(1), .Drop(DdPF - DiffF), .OutW(DiffW), .OutS(1), .Sat(1)) u_dd_q (
+    .in_i(dd_p), .out_o(dd_d));
+
+  always_ff @(posedge clk_i) begin
+    dd_q  <= dd_d;
+    com_q <= ComW'(signed'(ttc_i));
+  end
+
+  // ---- stage 2: magnitude, the four torques
+  logic                      neg;       // D < 0
+  logic signed [DiffNW-1:0]  dd_neg;    // -D, exact
+  logic [DiffW-1:0]          mag_neg;   // ScaDiff(-D) (saturates only -min)
+  logic [DiffW-1:0]          mag_d;     // |D| in ScaDiff
+  logic signed [ComW-1:0]    com_abs;   // |common| (in common's type, as the C++ converts -common back)
+  logic signed [RoomW-1:0]   room;      // Te_max - |common| >= 0
+  logic [DiffW-1:0]          room_d;    // ScaDiff(room)
+  logic [DiffW-1:0]          mag;       // min(|D|, room)
+  logic signed [SumW-1:0]    t_up, t_dn;  // common + mag, common - mag in ScaSum
+  logic signed [SumW-1:0]    te_sum;    // Te_max aligned to ScaSum
+  logic [Wheels*TorqueW-1:0] sca_d;
+
+  assign neg = dd_q[DiffW-1];
+  assign dd_neg = -(DiffNW'(signed'(dd_q)));
+  tva_setup_quant #(.InW(DiffNW), .InS(1), .Drop(0), .OutW(DiffW), .OutS(1), .Sat(1)) u_mag_neg (
+    .in_i(dd_neg), .out_o(mag_neg));
+  assign mag_d = neg ? mag_neg : dd_q;
+  assign com_abs = signed'(com_q) < 0 ? -signed'(com_q) : signed'(com_q);
+  assign room = (RoomW'(signed'(TeMax)) <<< (ComF - TorqueF)) - RoomW'(com_abs);
+  tva_setup_quant #(.InW(RoomW), .InS(1), .Drop(ComF - DiffF), .OutW(DiffW), .OutS(1), .Sat(1)) u_room_q (
+    .in_i(room), .out_o(room_d));
+  assign mag = (CmpW'(signed'(mag_d)) < (CmpW'(room) <<< (DiffF - ComF))) ? mag_d : room_d;
+  assign t_up = (SumW'(signed'(com_q)) <<< (SumF - ComF)) + (SumW'(signed'(mag)) <<< (SumF - DiffF));
+  assign t_dn = (SumW'(signed'(com_q)) <<< (SumF - ComF)) - (SumW'(signed'(mag)) <<< (SumF - DiffF));
+  assign te_sum = SumW'(signed'(TeMax)) <<< (SumF - TorqueF);
+
+  for (genvar i = 0; i < Wheels; i++) begin : g_wheel
+    // Right wheels (+1) go up with D >= 0, left wheels (-1) with D < 0.
+    logic                    up;
+    logic signed [SumW-1:0]  t;
+    logic [TorqueW-1:0]      t_rnd;
+    assign up = RightWheels[i] != neg;
+    assign t = up ? t_up : t_dn;
+    tva_setup_quant #(.InW(SumW), .InS(1), .Drop(SumF - TorqueF), .OutW(TorqueW), .OutS(1), .Sat(1)) u_t_q (
+      .in_i(t), .out_o(t_rnd));
+    assign sca_d[i*TorqueW +: TorqueW] = (t > te_sum) ? TeMax
+                                       : ((t < -te_sum) ? TorqueW'(-signed'(TeMax)) : t_rnd);
+  end
+
+  always_ff @(posedge clk_i) sca_o <= sca_d;
+endmodule
+
+`default_nettype wire

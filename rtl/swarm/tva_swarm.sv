@@ -1,0 +1,326 @@
+// tva_swarm.sv - the PSO of one solve: control, particle memories, personal and global bests,
+// around the pipelined evaluator tva_pso_eval. Equals PsoMpcT::swarm() of hls/alloc/pso_mpc.hpp
+// bit for bit and the SWARM schedule of hls/alloc/cycle_model.hpp cycle for cycle.
+//
+// Use: hold the model inputs (and sca_i) stable, pulse start_i for one cycle while busy_o is 0;
+// with the edge that samples start_i as edge 1, done_o is 1 (one cycle) after edge
+// (Iterations + 1) IterationCycles + FinalCycles; tc_o holds u(k) of the best plan from then
+// until the next done_o. rand_words_i are the current words of the Dims random lanes; rand_next_o = 1 tells the
+// lanes to advance at the coming edge (one draw of every lane). clear_i forgets the previous
+// plan (warm start of particle 0). iter_valid_o pulses once per iteration 0..Iterations when that
+// iteration's global best (iter_gbest_o, iter_cost_o) is final.
+//
+// Schedule (the edge that samples start_i is edge 1; slot s = 0 .. IterationCycles - 1 of
+// iteration it = 0 .. Iterations is edge 2 + it IterationCycles + s):
+//   slot p < P         particle p enters the evaluator (it = 0: random or warm-start position;
+//                      it > 0: MOVE from x, v, xb read one edge earlier and the gbest position of
+//                      iteration it - 1); the lanes advance.
+//   slot p + L - 2     fb[p] is read (registered) for the compare.
+//   slot p + L - 1     the evaluator's output of particle p (latency L - 1) is compared and
+//                      written: x, v always; fb, xb, ub if it = 0 or cost < fb[p]; the running
+//                      gbest (first particle, then strict <) in particle order. This is the
+//                      L-th stage of the cycle model.
+//   slot P + L - 2     last write; the iteration's gbest is final (iter_valid_o after it).
+//   slot P + L - 1     the running gbest position becomes the one the next iteration's moves see
+//                      (double buffer: moves of an iteration never see its own running gbest);
+//                      x, v, xb of particle 0 are read. Last iteration: ub[gbest] is read.
+//   then one edge: tc_o <= step 0 of ub[gbest], done_o, has_prev <= 1. FinalCycles = 2 counts
+//   the start edge and this output edge.
+//
+// Memories (tva_ram_1w1r: one write port, one registered read port, no reset; all five map to
+// block RAM): x, v, xb (Particles x Dims coordinates), ub (Particles x Horizon x Wheels torques),
+// fb (Particles costs). No address is read and written at the same edge. The ub read register is
+// read only at the end of a solve, so it keeps the best plan as the next solve's warm start
+// (particle 0: (u1, u2, u2), used only when has_prev).
+`default_nettype none
+
+module tva_swarm (
+  input  logic                                                clk_i,
+  input  logic                                                rst_ni,
+  input  logic                                                clear_i,
+  input  logic                                                start_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::PhiW-1:0]    phi_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::GammaW-1:0]  gamma_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::GainW-1:0]   gain_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::KlimW-1:0]   klim_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::SlipW-1:0]   x0_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] tprev_i,
+  input  logic [tva_cfg_pkg::TotalW-1:0]                      ttc_i,
+  input  logic [tva_cfg_pkg::MzW-1:0]                         mzr_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] sca_i,
+  input  logic [tva_cfg_pkg::Dims*tva_cfg_pkg::EvalWordW-1:0]  rand_words_i,
+  output logic                                                rand_next_o,
+  output logic                                                busy_o,
+  output logic                                                done_o,
+  output logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] tc_o,
+  output logic                                                iter_valid_o,
+  output logic [$clog2(tva_cfg_pkg::Particles)-1:0]           iter_gbest_o,
+  output logic [tva_cfg_pkg::CostW-1:0]                       iter_cost_o
+);
+  // ---------------------------------------------------------------- sizes and schedule
+  localparam int P = tva_cfg_pkg::Particles;
+  localparam int L = tva_cfg_pkg::EvalLatency;
+  localparam int H = tva_cfg_pkg::Horizon;
+  localparam int PIdxW = $clog2(P);
+  localparam int Cycles = tva_cfg_pkg::IterationCycles;  // P + L
+  localparam int SlotW = $clog2(Cycles);
+  localparam int ItW = $clog2(tva_cfg_pkg::Iterations + 1);
+  localparam int PosVecW = tva_cfg_pkg::Dims * tva_cfg_pkg::PosW;
+  localparam int VelVecW = tva_cfg_pkg::Dims * tva_cfg_pkg::VelW;
+  localparam int StepW = tva_cfg_pkg::Wheels * tva_cfg_pkg::TorqueW;  // u(k+j), one step
+  localparam int PlanW = H * StepW;
+  localparam int PosW = tva_cfg_pkg::PosW;
+  localparam int CostW = tva_cfg_pkg::CostW;
+
+  localparam logic [SlotW-1:0] SlotLast = SlotW'(Cycles - 1);
+  localparam logic [SlotW-1:0] SlotIterDone = SlotW'(P + L - 2);  // last write of an iteration
+  localparam logic [SlotW-1:0] SlotFbFirst = SlotW'(L - 2);       // fb[0] read
+  localparam logic [SlotW-1:0] SlotFbLast = SlotW'(P + L - 3);    // fb[P - 1] read
+  localparam logic [ItW-1:0] ItLast = ItW'(tva_cfg_pkg::Iterations);
+
+  // The schedule needs an iteration of P + L slots and at least two particles (particle p is read
+  // for the next iteration after its write in this one); three coordinates per step.
+  if (Cycles != P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H) begin : g_bad_schedule
+    $error("tva_swarm: IterationCycles = Particles + EvalLatency, Particles >= 2, Dims = 3 Horizon");
+  end
+
+  // Evaluator modes (tva_pso_eval in_mode_i).
+  localparam logic [1:0] ModeMove = 2'(tva_cfg_pkg::EvalModeMove);
+  localparam logic [1:0] ModeInitRandom = 2'(tva_cfg_pkg::EvalModeInitRandom);
+  localparam logic [1:0] ModeInitGiven = 2'(tva_cfg_pkg::EvalModeInitGiven);
+
+  // Warm-start particles in the order of PsoMpcT::swarm(): 0 previous plan, 1 t_prev, 2 SCA.
+  localparam logic [PIdxW-1:0] WarmPrev = PIdxW'(0);
+  localparam logic [PIdxW-1:0] WarmTprev = PIdxW'(1);
+  localparam logic [PIdxW-1:0] WarmSca = PIdxW'(2);
+
+  // ---------------------------------------------------------------- control state
+  typedef enum logic [1:0] {StIdle, StRun, StOut} state_e;
+  state_e state_d, state_q;
+  logic [SlotW-1:0] slot_d, slot_q;
+  logic [ItW-1:0] it_d, it_q;
+  logic has_prev_d, has_prev_q;
+  logic done_d, done_q;
+  logic iter_valid_d, iter_valid_q;
+
+  always_comb begin
+    state_d = state_q;
+    slot_d = slot_q;
+    it_d = it_q;
+    done_d = 1'b0;
+    iter_valid_d = 1'b0;
+    unique case (state_q)
+      StIdle: begin
+        if (start_i) begin
+          state_d = StRun;
+          slot_d = '0;
+          it_d = '0;
+        end
+      end
+      StRun: begin
+        iter_valid_d = slot_q == SlotIterDone;
+        if (slot_q == SlotLast) begin
+          slot_d = '0;
+          if (it_q == ItLast) state_d = StOut;
+          else it_d = it_q + ItW'(1);
+        end else begin
+          slot_d = slot_q + SlotW'(1);
+        end
+      end
+      StOut: begin
+        state_d = StIdle;
+        done_d = 1'b1;
+      end
+      default: state_d = StIdle;
+    endcase
+    // clear_i forgets the previous plan, also at the edge that would store a new one.
+    has_prev_d = clear_i ? 1'b0 : (state_q == StOut ? 1'b1 : has_prev_q);
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= StIdle;
+      slot_q <= '0;
+      it_q <= '0;
+      has_prev_q <= 1'b0;
+      done_q <= 1'b0;
+      iter_valid_q <= 1'b0;
+    end else begin
+      state_q <= state_d;
+      slot_q <= slot_d;
+      it_q <= it_d;
+      has_prev_q <= has_prev_d;
+      done_q <= done_d;
+      iter_valid_q <= iter_valid_d;
+    end
+  end
+
+  logic running, first_iter;
+  assign running = state_q == StRun;
+  assign first_iter = it_q == '0;
+
+  // ---------------------------------------------------------------- memories
+  logic [PIdxW-1:0] pt_raddr;  // x, v, xb: the particle that enters at the next edge
+  logic pt_re;
+  logic [PosVecW-1:0] x_rdata, xb_rdata;
+  logic [VelVecW-1:0] v_rdata;
+  logic fb_re;
+  logic [PIdxW-1:0] fb_raddr;
+  logic [CostW-1:0] fb_rdata;
+  logic ub_re;
+  logic [PlanW-1:0] ub_rdata;
+
+  // Evaluator outputs.
+  logic out_valid;
+  logic [PIdxW-1:0] out_idx;
+  logic [PosVecW-1:0] out_x;
+  logic [VelVecW-1:0] out_v;
+  logic [PlanW-1:0] out_u;
+  logic [CostW-1:0] out_cost;
+  logic improve;
+
+  // Running gbest of the current iteration.
+  logic upd_g;
+  logic [PIdxW-1:0] g_run_q;
+  logic [CostW-1:0] fg_run_q;
+  logic [PosVecW-1:0] gpos_run_q;
+
+  always_comb begin
+    // Particle p + 1 at slot p (p < P - 1), particle 0 at the last slot; only where a MOVE
+    // follows (iteration 0 does not read positions).
+    pt_raddr = slot_q == SlotLast ? '0 : PIdxW'(slot_q + SlotW'(1));
+    pt_re = running && (slot_q == SlotLast ? it_q != ItLast : (slot_q < SlotW'(P - 1) && !first_iter));
+    fb_raddr = PIdxW'(slot_q - SlotFbFirst);
+    fb_re = running && !first_iter && slot_q >= SlotFbFirst && slot_q <= SlotFbLast;
+    ub_re = running && it_q == ItLast && slot_q == SlotLast;
+  end
+
+  tva_ram_1w1r #(.Width(PosVecW), .Depth(P)) u_x_mem (
+    .clk_i, .we_i(out_valid), .waddr_i(out_idx), .wdata_i(out_x),
+    .re_i(pt_re), .raddr_i(pt_raddr), .rdata_o(x_rdata));
+  tva_ram_1w1r #(.Width(VelVecW), .Depth(P)) u_v_mem (
+    .clk_i, .we_i(out_valid), .waddr_i(out_idx), .wdata_i(out_v),
+    .re_i(pt_re), .raddr_i(pt_raddr), .rdata_o(v_rdata));
+  tva_ram_1w1r #(.Width(PosVecW), .Depth(P)) u_xb_mem (
+    .clk_i, .we_i(improve), .waddr_i(out_idx), .wdata_i(out_x),
+    .re_i(pt_re), .raddr_i(pt_raddr), .rdata_o(xb_rdata));
+  tva_ram_1w1r #(.Width(CostW), .Depth(P)) u_fb_mem (
+    .clk_i, .we_i(improve), .waddr_i(out_idx), .wdata_i(out_cost),
+    .re_i(fb_re), .raddr_i(fb_raddr), .rdata_o(fb_rdata));
+  tva_ram_1w1r #(.Width(PlanW), .Depth(P)) u_ub_mem (
+    .clk_i, .we_i(improve), .waddr_i(out_idx), .wdata_i(out_u),
+    .re_i(ub_re), .raddr_i(g_run_q), .rdata_o(ub_rdata));
+
+  // ---------------------------------------------------------------- warm starts (iteration 0)
+  // Particle 0: the previous best plan shifted (u1, u2, u2), held in the ub read register since
+  // the end of the previous solve; 1: t_prev over the horizon; 2: the SCA allocation.
+  logic [PIdxW-1:0] in_idx;
+  logic [PlanW-1:0] warm_plan;
+  logic [PosVecW-1:0] warm_x;  // a b c per step (Dims = 3 Horizon, tva_pso_eval)
+  logic warm_given;
+
+  assign in_idx = slot_q[PIdxW-1:0];
+
+  for (genvar j = 0; j < H; j++) begin : g_warm
+    localparam int Src = j + 1 < H ? j + 1 : H - 1;  // shifted step of the previous plan
+    always_comb begin
+      unique case (in_idx)
+        WarmPrev: warm_plan[j*StepW +: StepW] = ub_rdata[Src*StepW +: StepW];
+        WarmTprev: warm_plan[j*StepW +: StepW] = tprev_i;
+        default: warm_plan[j*StepW +: StepW] = sca_i;
+      endcase
+    end
+    // torques_to_coords (the evaluator's write-back unit): a, b, c of step j.
+    tva_eval_t2c u_t2c (
+      .t_i(warm_plan[j*StepW +: StepW]),
+      .a_o(warm_x[(3*j+0)*PosW +: PosW]),
+      .b_o(warm_x[(3*j+1)*PosW +: PosW]),
+      .c_o(warm_x[(3*j+2)*PosW +: PosW]));
+  end
+
+  assign warm_given = (in_idx == WarmPrev && has_prev_q) || in_idx == WarmTprev || in_idx == WarmSca;
+
+  // ---------------------------------------------------------------- evaluator
+  logic in_valid;
+  logic [1:0] in_mode;
+  logic [PosVecW-1:0] in_x;
+  logic [PosVecW-1:0] gpos_cur_d, gpos_cur_q;  // gbest position of the previous iteration
+
+  assign in_valid = running && slot_q < SlotW'(P);
+  assign in_mode = !first_iter ? ModeMove : (warm_given ? ModeInitGiven : ModeInitRandom);
+  assign in_x = first_iter ? warm_x : x_rdata;
+  assign rand_next_o = in_valid;
+
+  tva_pso_eval u_eval (
+    .clk_i,
+    .rst_ni,
+    .phi_i,
+    .gamma_i,
+    .gain_i,
+    .klim_i,
+    .x0_i,
+    .tprev_i,
+    .ttc_i,
+    .mzr_i,
+    .in_valid_i(in_valid),
+    .in_mode_i(in_mode),
+    .in_idx_i(in_idx),
+    .x_i(in_x),
+    .xb_i(xb_rdata),
+    .xg_i(gpos_cur_q),
+    .v_i(v_rdata),
+    .words_i(rand_words_i),
+    .out_valid_o(out_valid),
+    .out_idx_o(out_idx),
+    .x_o(out_x),
+    .v_o(out_v),
+    .u_o(out_u),
+    .cost_o(out_cost)
+  );
+
+  // ---------------------------------------------------------------- personal and global bests
+  // At the evaluator's output (the L-th stage): pbest when it = 0 or cost < fb[p] (strict);
+  // running gbest: the first particle of iteration 0, then strict < in particle order. In
+  // iterations > 0 a particle that keeps its pbest cannot become gbest (every pbest is >= the
+  // previous gbest cost, which only decreases), so "improved and cost < running" equals the
+  // C++ scan "fb[p] < fg" over the updated pbests.
+
+  assign improve = out_valid && (first_iter || out_cost < fb_rdata);
+  assign upd_g = improve && ((first_iter && out_idx == '0) || out_cost < fg_run_q);
+  assign gpos_cur_d = running && slot_q == SlotLast ? gpos_run_q : gpos_cur_q;
+
+  // Datapath registers (not reset, rtl/README.md): every one is written before it is read.
+  always_ff @(posedge clk_i) begin
+    if (upd_g) begin
+      g_run_q <= out_idx;
+      fg_run_q <= out_cost;
+      gpos_run_q <= out_x;
+    end
+    gpos_cur_q <= gpos_cur_d;
+  end
+
+  // ---------------------------------------------------------------- outputs
+  logic [StepW-1:0] tc_q;
+  always_ff @(posedge clk_i) begin
+    if (state_q == StOut) tc_q <= ub_rdata[0 +: StepW];
+  end
+
+  assign busy_o = state_q != StIdle;
+  assign done_o = done_q;
+  assign tc_o = tc_q;
+  assign iter_valid_o = iter_valid_q;
+  assign iter_gbest_o = g_run_q;
+  assign iter_cost_o = fg_run_q;
+
+`ifndef SYNTHESIS
+  // The evaluator's output stream is the schedule above: particle p at slot p + L - 1.
+  always_ff @(posedge clk_i) begin
+    if (rst_ni && out_valid) begin
+      assert (running && slot_q == SlotW'(out_idx) + SlotW'(L - 1))
+        else $error("tva_swarm: evaluator output of particle %0d at slot %0d", out_idx, slot_q);
+    end
+  end
+`endif
+endmodule
+
+`default_nettype wire

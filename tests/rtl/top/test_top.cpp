@@ -1,0 +1,132 @@
+// The RTL allocator top (rtl/top/tva_pso_mpc) against the C simulation (hls::PsoMpc), bit for bit
+// and cycle by cycle: four torques and the status of every solve, the global best after every
+// iteration in order, and the cycle count of the C++ cycle model, over >= 10,000 requests
+// (closed-loop, realistic random, and edge cases), solved in sequences with warm starts carried.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "alloc/csim_allocator.hpp"
+#include "alloc/cycle_model.hpp"
+#include "alloc/quality.hpp"
+#include "closed_loop.hpp"
+#include "rtl/rtl_allocator.hpp"
+#include "scenario.hpp"
+
+namespace {
+
+using namespace tva;
+using C = hls::FxConfig;
+
+template <class T>
+std::uint64_t raw_bits(const T& x) {
+  return x.template slc<T::width>(0).to_uint64();
+}
+
+std::string describe(const AllocRequest& r) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "kappa {%.6g %.6g %.6g %.6g} fz {%.6g %.6g %.6g %.6g} mu %.6g v %.6g mz_ref %.6g "
+                "tt %.6g t_prev {%.6g %.6g %.6g %.6g}",
+                r.kappa[0], r.kappa[1], r.kappa[2], r.kappa[3], r.fz[0], r.fz[1], r.fz[2], r.fz[3],
+                r.mu, r.v, r.mz_ref, r.tt, r.t_prev[0], r.t_prev[1], r.t_prev[2], r.t_prev[3]);
+  return buf;
+}
+
+// Solves one sequence on both models; returns false (with the first difference reported) on a
+// mismatch. `reset_at` (if < size) resets both models before that request.
+struct Counts {
+  std::size_t solves = 0, iterations = 0;
+};
+void run_sequence(const std::string& what, const std::vector<AllocRequest>& reqs, Counts& n,
+                  std::size_t reset_at = static_cast<std::size_t>(-1)) {
+  hls::PsoMpc csim;
+  rtl::RtlAllocator rtl;
+  for (std::size_t k = 0; k < reqs.size(); ++k) {
+    if (k == reset_at) {
+      csim.reset();
+      rtl.reset();
+    }
+    validate(reqs[k], hls::kVp);
+    const hls::FxRequest q = hls::quantise_request<C>(reqs[k]);
+    const hls::FxResponse want = csim.run(q);
+    const hls::FxResponse got = rtl.solve(q);
+    ASSERT_EQ(rtl.last_cycles(), static_cast<std::uint64_t>(hls::solve_cycles()))
+        << what << " request " << k << ": cycles per solve";
+    ASSERT_EQ(rtl.last_trace().size(), static_cast<std::size_t>(C::iterations + 1))
+        << what << " request " << k << ": trace entries";
+    for (int it = 0; it <= C::iterations; ++it) {
+      const rtl::IterTrace& t = rtl.last_trace()[static_cast<std::size_t>(it)];
+      ASSERT_EQ(t.gbest, csim.trace_gbest(it))
+          << what << " request " << k << " iteration " << it << ": gbest particle; " << describe(reqs[k]);
+      ASSERT_EQ(t.cost_raw, raw_bits(csim.trace_gbest_cost(it)))
+          << what << " request " << k << " iteration " << it << ": gbest cost; " << describe(reqs[k]);
+    }
+    for (int i = 0; i < kWheels; ++i) {
+      ASSERT_EQ(raw_bits(got.tc[i]), raw_bits(want.tc[i]))
+          << what << " request " << k << " wheel " << i << ": rtl " << got.tc[i].to_double()
+          << " Nm, csim " << want.tc[i].to_double() << " Nm; " << describe(reqs[k]);
+    }
+    ASSERT_EQ(static_cast<unsigned>(got.status.to_uint()), static_cast<unsigned>(want.status.to_uint()))
+        << what << " request " << k << ": status";
+    ++n.solves;
+    n.iterations += static_cast<std::size_t>(C::iterations + 1);
+  }
+}
+
+std::vector<AllocRequest> closed_loop_requests(const char* scenario) {
+  const VehicleParams p{};
+  hls::CsimAllocator alloc;
+  LoopOptions opt;
+  opt.record_requests = true;
+  ClosedLoop loop(scenario_by_name(scenario), alloc, p, ControlParams{}, opt);
+  loop.run();
+  return loop.requests();
+}
+
+// Edge cases that stay valid: loads at 0 and the maximum, speeds at and below the model minimum,
+// friction at its extremes, slips at +-the validated maximum, totals beyond +-4 Te_max, previous
+// torques at and beyond the limits, huge yaw-moment requests.
+std::vector<AllocRequest> edge_requests(std::size_t n, std::uint64_t seed) {
+  const VehicleParams p{};
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const auto base = realistic_requests(n, seed + 1, p);
+  std::vector<AllocRequest> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    AllocRequest r = base[k];
+    switch (k % 8) {
+      case 0: for (double& f : r.fz) f = U(g) < 0.5 ? 0.0 : C::fz_max; break;
+      case 1: r.v = U(g) < 0.5 ? 0.05 : 0.5 + 2.0 * U(g); break;
+      case 2: r.mu = U(g) < 0.5 ? 0.01 : 2.0; break;
+      case 3: for (double& s : r.kappa) s = (U(g) < 0.5 ? -1.0 : 1.0) * kRequestMaxAbsKappa * U(g); break;
+      case 4: r.tt = (U(g) < 0.5 ? -1.0 : 1.0) * (4.0 * p.te_max + 1000.0 * U(g)); break;
+      case 5: for (double& t : r.t_prev) t = (U(g) < 0.5 ? -1.0 : 1.0) * (p.te_max + 500.0 * U(g)); break;
+      case 6: r.mz_ref = (U(g) < 0.5 ? -1.0 : 1.0) * 30000.0 * U(g); break;
+      default: r.tt = 0.0; r.mz_ref = 0.0; for (double& t : r.t_prev) t = 0.0; break;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+TEST(RtlTop, EqualsCsimOnTenThousandRequests) {
+  const VehicleParams p{};
+  Counts n;
+  for (const char* sc : {"dlc_mu0.8_80kmh", "dlc_mu0.3_60kmh"}) {
+    run_sequence(sc, closed_loop_requests(sc), n);
+    if (HasFatalFailure()) return;
+  }
+  run_sequence("realistic", realistic_requests(5000, 4242, p), n, 2500);
+  if (HasFatalFailure()) return;
+  run_sequence("edge", edge_requests(2000, 77), n, 1000);
+  if (HasFatalFailure()) return;
+  std::printf("[rtl_top] %zu solves equal bit for bit, %zu iterations' global bests equal, %d cycles each\n",
+              n.solves, n.iterations, hls::solve_cycles());
+  EXPECT_GE(n.solves, 10000u);
+}
+
+}  // namespace
