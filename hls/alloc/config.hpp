@@ -260,9 +260,38 @@ struct FxConfigT {
   static_assert(cfg::exp_c(kTyre.pkx3 * dfz_max) < cfg::pow2(ExpSmallT::i_width));
 
   // ---------------------------------------------------------------- cost evaluator
-  // Slip state x(k+j): |x| < 16 for validated requests (|kappa| <= 5, |Gamma u| <= 1.2 per step).
+  // DECISION (response form of the prediction). The slip state and the yaw moment are linear in
+  // the plan: x(k+j) = X_j + sum_{l<j} G_{j-1-l} u(k+l), X_j = Phi^j x0, G_m = Phi^m Gamma, and
+  // Mz(k+j) = MzX_j + sum_{l<j} sum_i M_{j-1-l,i} u_i(k+l), M_m = g G_m, MzX_j = sum_i g_i X_{j,i}.
+  // The set-up computes X, G, M and MzX once per solve (rounded once); the evaluator forms x and
+  // Mz from exact 18 x 18 products, so the cost is an exact function of the plan up to the final
+  // roundings of Mz_ref - Mz, the dead zone and x(k+3). The recursion x <- Phi x + Gamma u with
+  // x rounded at every step made the cost a staircase in the plan (steps of 2 q e dMz with dMz
+  // = g x its LSB: ~0.4 at 16 slip fraction bits, ~0.02 at 20), far coarser than the torque-rate
+  // term (1e-3 per Nm^2): the PSO then picked among plans that differ by several Nm at random and
+  // the commanded torques chattered (J3e of the mu = 0.3 run 58 % above the golden PSO's).
+  // Slip state rounded for the dead zone of eq. (18): |x| < 16 for validated requests.
   using SlipT = ac_fixed<5 + kSlipFracBits, 5, true, AC_RND, AC_SAT>;
-  using MzT = ac_fixed<28, 16, true, AC_RND, AC_SAT>;              // Mz and Mz_ref - Mz [kNm]
+  using MzT = ac_fixed<28, 16, true, AC_RND, AC_SAT>;              // Mz_ref [kNm]
+  // G_m = Phi^m Gamma (m = 1, 2), as Gamma.
+  using GmT = GammaT;
+  // M_m = g G_m [kNm per Nm]: |M| <= (d/2) Re / (1000 (Re^2 + 4 J (kappa + 1) / M)) < 2^-8.
+  using MCoefT = ac_fixed<kCoefWidth, -7, true, AC_RND, AC_SAT>;
+  static_assert(0.5 * kVp.track / kTorqueScale * kVp.r_e /
+                        (kVp.r_e * kVp.r_e + 4.0 * kVp.j_wheel * (1.0 - cfg::pow2(KappaT::i_width - 1)) / kVp.mass) <
+                    cfg::pow2(MCoefT::i_width - 1),
+                "M = g Gamma must fit MCoefT for every representable kappa");
+  // X_j and x(k+j) exactly: the LSB of Gamma x torque; |x| < 32 (|X| < 16, three |G u| <= 2).
+  static constexpr int state_frac_bits = (GammaT::width - GammaT::i_width) + torque_frac_bits;
+  using XAccT = ac_fixed<6 + state_frac_bits, 6, true, AC_RND, AC_SAT>;
+  // MzX_j and Mz(k+j) exactly: the LSB of M x torque; |Mz| < 2^16 kNm.
+  static constexpr int mz_frac_bits = (MCoefT::width - MCoefT::i_width) + torque_frac_bits;
+  using MzAccT = ac_fixed<17 + mz_frac_bits, 17, true, AC_RND, AC_SAT>;
+  // Mz_ref - Mz: LSB 2^-20 kNm (1e-3 Nm), saturating at +-512 kNm (far beyond any request the
+  // plant makes; a saturated error only flattens the cost of hopeless plans).
+  using ErrT = ac_fixed<30, 10, true, AC_RND, AC_SAT>;
+  // x(k+3) for the terminal term: LSB 2^-24 (P_rear x^2 steps of 2 P x dx ~ 1e-4 at x ~ 0.01).
+  using XTermT = ac_fixed<29, 5, true, AC_RND, AC_SAT>;
   using CostT = ac_fixed<56, 44, false, AC_TRN, AC_SAT>;           // J and its terms, LSB 2^-12
   // Weights: 18 significant bits each (unsigned), integer bits from the value.
   static constexpr double w_track = kMpc.w.q;
@@ -287,7 +316,7 @@ struct FxConfigT {
   using SumU2T = ac_fixed<24 + 2 * torque_frac_bits, 24, false>;   // 12 u^2 <= 12 x 512^2
   using SumDu2T = ac_fixed<26 + 2 * torque_frac_bits, 26, false>;  // 12 du^2 <= 12 x 1024^2
   using SumSlip2T = ac_fixed<14 + 2 * kSlipFracBits, 14, false>;   // 12 d^2 <= 12 x 32^2
-  using SumErr2T = ac_fixed<36 + 2 * (MzT::width - MzT::i_width), 36, false>;
+  using SumErr2T = ac_fixed<2 * ErrT::i_width + 2 + 2 * (ErrT::width - ErrT::i_width), 2 * ErrT::i_width + 2, false>;
 
   // ---------------------------------------------------------------- schedule (cycle_model.hpp)
   // Latency of the pipelined move + repair + cost evaluator, stage by stage in cycle_model.hpp.

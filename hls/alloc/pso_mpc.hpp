@@ -78,6 +78,12 @@ struct FxModelT {
   typename Cfg::InvSpeedT inv_v;
   typename Cfg::StatusT status;
   typename Cfg::TorqueT sca[kWheels];     // SCA allocation (warm start of particle 2)
+  // Response form of the prediction (config.hpp): G_1, G_2 (G_0 = gamma), M_0..M_2, X_1..X_3,
+  // MzX_1..MzX_3.
+  typename Cfg::GmT gm[kHorizon - 1][kWheels];
+  typename Cfg::MCoefT mc[kHorizon][kWheels];
+  typename Cfg::XAccT xs[kHorizon][kWheels];
+  typename Cfg::MzAccT mzx[kHorizon];
 };
 
 template <class Cfg>
@@ -113,6 +119,35 @@ void sca_allocation(const typename Cfg::TotalT& tt_c, const typename Cfg::MzRefT
     const ac_fixed<Cfg::ScaDiffT::width + 2, Cfg::ScaDiffT::i_width + 1, true> t = up ? common + mag : common - mag;
     const TorqueT nte = -te;
     out[i] = t > te ? te : (t < nte ? nte : TorqueT(t));
+  }
+}
+
+// Response form of the prediction (config.hpp DECISION): G_m = Phi G_{m-1}, X_j = Phi X_{j-1}
+// (X_0 = x0), M_m = g G_m, MzX_j = sum_i g_i X_{j,i}; each rounded once into its type.
+template <class Cfg>
+void response_coefficients(FxModelT<Cfg>& m) {
+  using C = Cfg;
+  [[maybe_unused]] RESPONSE_WHEELS:
+  for (int i = 0; i < kWheels; ++i) {
+    typename C::GmT g_prev = m.gamma[i];
+    m.mc[0][i] = m.gain[i] * m.gamma[i];
+    [[maybe_unused]] RESPONSE_G:
+    for (int k = 0; k < kHorizon - 1; ++k) {
+      m.gm[k][i] = m.phi[i] * g_prev;
+      g_prev = m.gm[k][i];
+      m.mc[k + 1][i] = m.gain[i] * m.gm[k][i];
+    }
+    typename C::XAccT x = m.x0[i];
+    [[maybe_unused]] RESPONSE_X:
+    for (int j = 0; j < kHorizon; ++j) {
+      x = m.phi[i] * x;
+      m.xs[j][i] = x;
+    }
+  }
+  [[maybe_unused]] RESPONSE_MZ:
+  for (int j = 0; j < kHorizon; ++j) {
+    m.mzx[j] = typename C::MzAccT((m.gain[0] * m.xs[j][0] + m.gain[1] * m.xs[j][1]) +
+                                   (m.gain[2] * m.xs[j][2] + m.gain[3] * m.xs[j][3]));
   }
 }
 
@@ -195,6 +230,7 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
   }
   m.mzr = r.mz_ref * from_raw<typename C::InvScaleT>(C::inv_scale_raw);
   sca_allocation<Cfg>(m.tt_c, r.mz_ref, m.sca);
+  response_coefficients<Cfg>(m);
   return m;
 }
 
@@ -277,6 +313,7 @@ void repair_position(const typename Cfg::TotalT& tt_c, typename Cfg::PosT x[Cfg:
 }
 
 // ------------------------------------------------------------------ cost, eqs. (15)-(24)
+// In the response form (config.hpp DECISION): x(k+j) and Mz(k+j) exact from the plan.
 template <class Cfg>
 typename Cfg::CostT cost(const FxModelT<Cfg>& m, const FxPlanT<Cfg>& u) {
   using C = Cfg;
@@ -284,40 +321,49 @@ typename Cfg::CostT cost(const FxModelT<Cfg>& m, const FxPlanT<Cfg>& u) {
   typename C::SumDu2T sdu2 = 0;
   typename C::SumSlip2T sd2 = 0;
   typename C::SumErr2T se2 = 0;
-  typename C::SlipT x[kWheels];
-  typename C::TorqueT prev[kWheels];
-  [[maybe_unused]] INIT:
-  for (int i = 0; i < kWheels; ++i) {
-    TVA_HLS_PRAGMA(hls_unroll yes)
-    x[i] = m.x0[i];
-    prev[i] = m.t_prev[i];
-  }
-  [[maybe_unused]] STEPS:
+  typename C::XTermT x3[kWheels];
+  [[maybe_unused]] SQUARES:
   for (int j = 0; j < kHorizon; ++j) {
     TVA_HLS_PRAGMA(hls_unroll yes)
-    ac_fixed<C::GainT::width + C::SlipT::width + 2, C::GainT::i_width + C::SlipT::i_width + 2, true> mz = 0;
-    [[maybe_unused]] WHEELS:
+    [[maybe_unused]] SQUARES_WHEELS:
     for (int i = 0; i < kWheels; ++i) {
       TVA_HLS_PRAGMA(hls_unroll yes)
       const typename C::TorqueT uk = u.t[j][i];
       su2 += uk * uk;
-      const auto du = uk - prev[i];
+      const auto du = uk - (j == 0 ? m.t_prev[i] : u.t[j - 1][i]);
       sdu2 += du * du;
-      prev[i] = uk;
-      x[i] = m.phi[i] * x[i] + m.gamma[i] * uk;
-      mz += m.gain[i] * x[i];
-      const auto up = x[i] - m.klim[i];
-      const auto lo = x[i] + m.klim[i];
-      typename C::SlipT d = 0;  // dead zone of eq. (18), exact in SlipT
+    }
+  }
+  [[maybe_unused]] STEPS:
+  for (int j = 0; j < kHorizon; ++j) {
+    TVA_HLS_PRAGMA(hls_unroll yes)
+    // Mz(k+j+1) = MzX_{j+1} + sum_{l<=j} sum_i M_{j-l,i} u_i(k+l), exact.
+    typename C::MzAccT mz = m.mzx[j];
+    [[maybe_unused]] WHEELS:
+    for (int i = 0; i < kWheels; ++i) {
+      TVA_HLS_PRAGMA(hls_unroll yes)
+      // x(k+j+1) = X_{j+1} + Gamma u(k+j) + G_1 u(k+j-1) + G_2 u(k+j-2), exact.
+      typename C::XAccT x = m.xs[j][i];
+      [[maybe_unused]] LAGS:
+      for (int l = 0; l <= j; ++l) {
+        TVA_HLS_PRAGMA(hls_unroll yes)
+        const int lag = j - l;
+        x += (lag == 0 ? m.gamma[i] : m.gm[lag - 1][i]) * u.t[l][i];
+        mz += m.mc[lag][i] * u.t[l][i];
+      }
+      const auto up = x - m.klim[i];
+      const auto lo = x + m.klim[i];
+      typename C::SlipT d = 0;  // dead zone of eq. (18), rounded into SlipT
       if (up > 0) d = up;
       if (lo < 0) d = lo;
       sd2 += d * d;
+      if (j == kHorizon - 1) x3[i] = x;
     }
-    const typename C::MzT err = m.mzr - mz;
+    const typename C::ErrT err = m.mzr - mz;
     se2 += err * err;
   }
-  const auto t_front = x[FL] * x[FL] + x[FR] * x[FR];
-  const auto t_rear = x[RL] * x[RL] + x[RR] * x[RR];
+  const auto t_front = x3[FL] * x3[FL] + x3[FR] * x3[FR];
+  const auto t_rear = x3[RL] * x3[RL] + x3[RR] * x3[RR];
   const typename C::CostT j_track = from_raw<typename C::WTrackT>(C::w_track_raw) * se2;
   const typename C::CostT j_energy = from_raw<typename C::WEnergyT>(C::w_energy_raw) * su2;
   const typename C::CostT j_rate = from_raw<typename C::WRateT>(C::w_rate_raw) * sdu2;
