@@ -70,7 +70,7 @@ struct FxModelT {
   typename Cfg::GammaT gamma[kWheels];
   typename Cfg::GainT gain[kWheels];
   typename Cfg::KlimT klim[kWheels];
-  typename Cfg::SlipT x0[kWheels];
+  typename Cfg::KappaT x0[kWheels];      // kappa of the request (X_0)
   typename Cfg::CkT ck[kWheels];
   typename Cfg::TorqueT t_prev[kWheels];  // clamped to +-Te_max
   typename Cfg::TotalT tt_c;              // clamped to +-4 Te_max

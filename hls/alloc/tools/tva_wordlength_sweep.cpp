@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -43,6 +44,8 @@ constexpr double kMargin = hls::kWordLengthMargin;
 // kDefaultPerScenario requests of each (3,000 in all).
 constexpr const char* kDefaultScenarios[] = {"dlc_mu0.8_80kmh", "dlc_mu0.3_60kmh"};
 constexpr std::size_t kDefaultPerScenario = 1500;
+// and kDefaultSlipLimited requests at the friction limit (slip_limited_requests).
+constexpr std::size_t kDefaultSlipLimited = 1000;
 
 // The sweep. The chosen configuration (FxConfig) is one of the points; slip fraction bits vary
 // one by one at coefficient width 18 (one Stratix III 18x18 operand) from where the p99 target
@@ -50,9 +53,9 @@ constexpr std::size_t kDefaultPerScenario = 1500;
 // fractions each (one line per coefficient width in the plot).
 template <int S, int C>
 using Cfg = hls::FxConfigT<S, C>;
-using kSweep = std::tuple<Cfg<12, 18>, Cfg<13, 18>, Cfg<14, 18>, Cfg<15, 18>, Cfg<16, 18>,
-                          Cfg<17, 18>, Cfg<18, 18>, Cfg<20, 18>, Cfg<16, 14>, Cfg<18, 14>,
-                          Cfg<14, 10>, Cfg<18, 10>>;
+using kSweep = std::tuple<Cfg<10, 18>, Cfg<12, 18>, Cfg<14, 18>, Cfg<16, 18>, Cfg<18, 18>,
+                          Cfg<19, 18>, Cfg<20, 18>, Cfg<22, 18>, Cfg<24, 18>, Cfg<16, 14>,
+                          Cfg<20, 14>, Cfg<20, 10>>;
 
 struct Row {
   int slip_frac = 0, coef_width = 0;
@@ -142,9 +145,32 @@ std::vector<Row> run_all(std::tuple<Cs...>*, const std::vector<std::vector<Alloc
   return rows;
 }
 
+// Requests at the friction limit, so that the slip penalty of eq. (18) acts (the closed-loop
+// runs stay below it nearly everywhere): realistic requests on low friction with every slip
+// drawn around its limit min(kappa_max, mu Fz / Kx) (0.8 .. 1.25 of it, either sign) and a large
+// total torque. Validated like any request.
+std::vector<AllocRequest> slip_limited_requests(std::size_t n, std::uint64_t seed) {
+  const VehicleParams p{};
+  const TyreParams tyre{};
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  std::vector<AllocRequest> out = realistic_requests(n, seed, p);
+  for (AllocRequest& r : out) {
+    r.mu = 0.15 + 0.35 * U(g);
+    r.tt = (U(g) < 0.8 ? 1.0 : -1.0) * (400.0 + 1400.0 * U(g));
+    for (int i = 0; i < kWheels; ++i) {
+      const double lim = slip_limit(r.fz[i], r.mu, p, tyre);
+      r.kappa[i] = (U(g) < 0.85 ? 1.0 : -1.0) * lim * (0.8 + 0.45 * U(g));
+    }
+    validate(r, p);
+  }
+  return out;
+}
+
 std::vector<std::vector<AllocRequest>> default_requests(bool quiet) {
   const VehicleParams p{};
   std::vector<std::vector<AllocRequest>> seqs;
+  seqs.push_back(slip_limited_requests(kDefaultSlipLimited, 2015));
   for (const char* sc : kDefaultScenarios) {
     if (!quiet) std::fprintf(stderr, "[record] %s with mpc_golden\n", sc);
     auto alloc = make_allocator("mpc_golden", p);
@@ -259,7 +285,8 @@ int run(int argc, char** argv) {
                  "with the golden PSO; writes sweep.csv and sweep.md.");
   ps.option("requests", "FILE.csv",
             "request CSV (golden/alloc/request_io.hpp format), replayed as one sequence; default: "
-            "dlc_mu0.8_80kmh and dlc_mu0.3_60kmh recorded with mpc_golden, 1500 requests each");
+            "1000 requests at the friction limit and dlc_mu0.8_80kmh and dlc_mu0.3_60kmh recorded "
+            "with mpc_golden, 1500 requests each");
   ps.option("out", "DIR", "output folder (created if missing; default: current folder)");
   ps.flag("quiet", "no progress lines on stderr");
   ps.flag("help", "this text");
@@ -287,8 +314,10 @@ int run(int argc, char** argv) {
     source = *f;
   } else {
     seqs = default_requests(quiet);
-    source = "closed-loop requests of dlc_mu0.8_80kmh and dlc_mu0.3_60kmh recorded with "
-             "mpc_golden, first " + std::to_string(kDefaultPerScenario) + " of each";
+    source = std::to_string(kDefaultSlipLimited) +
+             " requests at the friction limit (slip penalty active) and the closed-loop requests "
+             "of dlc_mu0.8_80kmh and dlc_mu0.3_60kmh recorded with mpc_golden, first " +
+             std::to_string(kDefaultPerScenario) + " of each";
   }
   std::size_t n = 0;
   for (const auto& s : seqs) n += s.size();
