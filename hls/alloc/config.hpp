@@ -17,18 +17,19 @@
 //
 // Multipliers. The pipelined cost evaluator is built from products whose operands are at most 18
 // bits signed (Stratix III 18x18 blocks) where the dynamic range allows: torques (18 b) squared,
-// Gamma (18 b) x torque (18 b), the PSO products (18 b x 16 b, 18 b x 19 b). The slip state is
-// 21 bits (range +-16 for the validated requests, LSB 2^-16), so Phi x and gain x are 18x21
-// products (two 18x18 blocks each) and the dead-zone square 21x21 (36x36 mode). The set-up
-// units run once per solve and use up to 34-bit words.
+// Gamma, G and M (18 b) x torque (18 b), the PSO products (18 b x 16 b, 18 b x 19 b). The rounded
+// slip state of the dead zone is 22 bits (range +-16, LSB 2^-17): its square is a 36x36-mode
+// product, as is the terminal term's x(k+3)^2 (29 b). The set-up units run once per solve and use
+// up to 34-bit words.
 //
-// DECISION (word lengths, tools/README.md): slip_frac 16, coef_width 18 = the smallest
+// DECISION (word lengths, tools/README.md): slip_frac 17, coef_width 18 = the smallest
 // configuration of the word-length sweep whose median and p99 cost gaps are both at least
-// kWordLengthMargin = 10 times below the targets (csim_quality.hpp; measured median 0.013 %, p99
-// 0.29 % against 1 % / 3 %). "Smallest" counts the slip state's bits first (it is the widest
-// evaluator datapath), then 18-bit multiplier operands: a coefficient of 14 bits costs the same
-// 18x18 block as one of 18, so 18 is kept (lower p99). 13 slip fraction bits, which would make
-// the slip state an 18-bit operand, miss the p99 target (4.7 %).
+// kWordLengthMargin = 10 times below the targets (csim_quality.hpp; measured over 4,000 requests
+// of which 1,000 sit at the friction limit: median 0.0002 %, p99 0.26 % against 1 % / 3 %; 16
+// bits give p99 0.43 %). "Smallest" counts the slip state's bits first, then 18-bit multiplier
+// operands: a coefficient of 14 bits costs the same 18x18 block as one of 18, so 18 is kept (lower
+// p99). slip_frac sets the resolution of the slip penalty's dead zone (eq. (18)); x(k+j) and
+// Mz(k+j) themselves are exact (response form below).
 #ifndef TVA_HLS_ALLOC_CONFIG_HPP
 #define TVA_HLS_ALLOC_CONFIG_HPP
 
@@ -104,7 +105,7 @@ inline constexpr PsoConfig kPso{};
 
 // Design parameters the sweep varies: fraction bits of the slip state, and width of the
 // per-solve model coefficients Phi, Gamma and the yaw-moment gain.
-template <int kSlipFracBits = 16, int kCoefWidth = 18>
+template <int kSlipFracBits = 17, int kCoefWidth = 18>
 struct FxConfigT {
   static constexpr int slip_frac_bits = kSlipFracBits;
   static constexpr int coef_width = kCoefWidth;

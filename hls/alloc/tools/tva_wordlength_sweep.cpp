@@ -48,14 +48,14 @@ constexpr std::size_t kDefaultPerScenario = 1500;
 constexpr std::size_t kDefaultSlipLimited = 1000;
 
 // The sweep. The chosen configuration (FxConfig) is one of the points; slip fraction bits vary
-// one by one at coefficient width 18 (one Stratix III 18x18 operand) from where the p99 target
-// is missed to well past the margin, and narrower coefficient widths are measured at two slip
-// fractions each (one line per coefficient width in the plot).
+// at coefficient width 18 (one Stratix III 18x18 operand) from where the p99 target is missed to
+// well past the margin, one by one around the margin, and narrower coefficient widths are
+// measured at two slip fractions (one line per coefficient width in the plot).
 template <int S, int C>
 using Cfg = hls::FxConfigT<S, C>;
-using kSweep = std::tuple<Cfg<10, 18>, Cfg<12, 18>, Cfg<14, 18>, Cfg<16, 18>, Cfg<18, 18>,
-                          Cfg<19, 18>, Cfg<20, 18>, Cfg<22, 18>, Cfg<24, 18>, Cfg<16, 14>,
-                          Cfg<20, 14>, Cfg<20, 10>>;
+using kSweep = std::tuple<Cfg<10, 18>, Cfg<12, 18>, Cfg<14, 18>, Cfg<16, 18>, Cfg<17, 18>,
+                          Cfg<18, 18>, Cfg<19, 18>, Cfg<20, 18>, Cfg<22, 18>, Cfg<24, 18>,
+                          Cfg<16, 14>, Cfg<20, 14>, Cfg<20, 10>>;
 
 struct Row {
   int slip_frac = 0, coef_width = 0;
