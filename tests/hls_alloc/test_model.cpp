@@ -129,15 +129,12 @@ TEST(FxModel, CostMatchesGoldenOnRandomPlans) {
   std::printf("[fx_model] cost vs golden on %d random plans: worst rel %.2e, mean rel %.2e\n", n,
               worst_rel, sum_rel / n);
   // The model coefficients are good to ~1e-4 relative (Gamma ~2e-4 at realistic loads, 18-bit
-  // gains); the slip state rounds to 2^-slip_frac at every step (2^-16 = 1.5e-5 of slip in the
-  // chosen configuration: a few 1e-4 of a typical 0.02 slip); the tracking term
+  // gains and M = g G); x(k+j) and Mz(k+j) are exact from them (response form); the tracking term
   // q (Mz_ref - Mz)^2 of a far-off random plan amplifies the yaw-moment error by
-  // Mz / (Mz_ref - Mz). Measured at slip_frac 16: worst 4.4e-3, mean 3.3e-4 (at 20: 1.2e-3,
-  // 1.3e-4). The bound is per configuration; what the allocator must meet is the cost gap of the
-  // PSO (test_pso.cpp), which these errors barely move (hls/alloc/tools/README.md).
-  static_assert(Cfg::slip_frac_bits == 16, "re-measure these bounds for another slip width");
-  EXPECT_LE(worst_rel, 6e-3);
-  EXPECT_LE(sum_rel / n, 4.5e-4);
+  // Mz / (Mz_ref - Mz). Measured: worst 1.2e-3, mean 1.4e-4 (slip_frac 17; 2.1e-3 / 1.6e-4 at
+  // 16, where the dead zone of the few plans that reach it is coarser).
+  EXPECT_LE(worst_rel, 2e-3);
+  EXPECT_LE(sum_rel / n, 2e-4);
 }
 
 TEST(FxModel, RepairSumsExactlyAndStaysInBox) {
