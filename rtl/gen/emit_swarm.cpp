@@ -34,7 +34,6 @@ void emit_swarm(SvEmitter& e) {
   e.fixed_type<hls::RepairTypesT<C>::DeltaT>("RepDelta", "repair: delta = r (1/n), toward zero");
   e.fixed_type<hls::RepairTypesT<C>::StepT>("RepStep", "repair: t + share before the clamp");
   e.int_type<hls::RepairTypesT<C>::CountT>("RepCount", "repair: n - 1");
-  e.fixed_type<hls::CostTypesT<C>::MzSumT>("MzSum", "cost: sum g x of one step");
 }
 
 }  // namespace tva::rtlgen
