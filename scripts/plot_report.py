@@ -19,8 +19,10 @@ import sys
 
 WHEELS = ["fl", "fr", "rl", "rr"]
 COLOURS = {"none": "#7f7f7f", "sca": "#1f77b4", "mpc_golden": "#d62728", "mpc_csim": "#ff7f0e",
-           "mpc_exact": "#2ca02c"}
-STYLES = {"none": "-", "sca": "-", "mpc_golden": "-", "mpc_csim": "--", "mpc_exact": ":"}
+           "mpc_exact": "#2ca02c", "mpc_rtl_core": "#8c564b"}
+# mpc_rtl_core equals mpc_csim bit for bit: dotted over the dashed csim line, both stay visible.
+STYLES = {"none": "-", "sca": "-", "mpc_golden": "-", "mpc_csim": "--", "mpc_exact": ":",
+          "mpc_rtl_core": ":"}
 DEG = 180.0 / math.pi
 
 
@@ -137,8 +139,10 @@ def plot_scenario(plt, outdir, name, sc, traces, dpi):
     written.append(save(fig, outdir, f"{name}_slip.png", dpi))
     plt.close(fig)
 
-    # Torques for mpc_golden and sca.
-    shown = [a for a in ("mpc_golden", "sca") if a in traces]
+    # Torques of sca, mpc_golden and the hardware allocator (the RTL in the loop when it ran, else
+    # the C simulation), in the manner of the paper's Fig. 7.
+    hw = "mpc_rtl_core" if "mpc_rtl_core" in traces else "mpc_csim"
+    shown = [a for a in ("sca", "mpc_golden", hw) if a in traces]
     if shown:
         fig, axs = plt.subplots(len(shown), 1, figsize=(9, 3.3 * len(shown) + 0.4), sharex=True,
                                 squeeze=False)

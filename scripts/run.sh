@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The main job: set-up, build, both scenarios with every allocator, the allocator-quality
-# evaluation, the solve-time benchmark, and the report under build/report/ (report.md,
-# report.json, bench_alloc.json, PNG plots) and the word-length sweep of the fixed-point
-# allocator (about 6 minutes; TVA_SWEEP=0 leaves it out).
+# The main job: set-up, build, both scenarios with every allocator (the RTL top in the loop
+# too), the allocator-quality evaluation, the solve-time and RTL benchmarks, and the report
+# under build/report/ (report.md, report.json, bench_*.json, PNG plots), then the word-length
+# sweep of the fixed-point allocator (a few minutes; TVA_SWEEP=0 leaves it out).
 #   scripts/run.sh [--help] [extra arguments passed to tva_report]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -21,6 +21,9 @@ mkdir -p "$OUT"
   --requests="$OUT/requests_dlc_mu0.3_60kmh_mpc_golden.csv" --benchmark_min_time=0.5 \
   --benchmark_out="$OUT/bench_alloc.json" --benchmark_out_format=json
 /usr/bin/python3 "$ROOT/scripts/merge_bench.py" --report "$OUT"
+# RTL cycles per solve against the model and the paper, and Verilator's speed.
+"$ROOT/build/tb/bench/tva_bench_rtl" --json "$OUT/bench_rtl.json"
+/usr/bin/python3 "$ROOT/scripts/merge_rtl_bench.py" --report "$OUT"
 /usr/bin/python3 "$ROOT/scripts/plot_report.py" --report "$OUT"
 if [ "${TVA_SWEEP:-1}" != 0 ]; then
   "$ROOT/build/hls/alloc/tools/tva_wordlength_sweep" --out "$OUT/sweep"

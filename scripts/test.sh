@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set-up, build, and the whole test suite through ctest: a Release build runs every test, then
-# an AddressSanitizer + UndefinedBehaviorSanitizer build runs them again (all but the long
-# 10,000-request fixed-point comparison).
+# an AddressSanitizer + UndefinedBehaviorSanitizer build runs the C++ again (without the RTL's
+# Verilator models, and without the long 10,000-request fixed-point comparison).
 #   scripts/test.sh [--help] [--no-sanitize] [extra ctest arguments]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -23,9 +23,12 @@ tva_build "$ROOT/build"
 (cd "$ROOT/build" && ctest --output-on-failure -j "$JOBS" "${ARGS[@]}")
 
 if [ "$SANITIZE" = 1 ]; then
-  tva_build "$ROOT/build/sanitize" -DTVA_SANITIZE=ON
-  # The 10,000-request fixed-point comparison runs in the Release pass only: under the
-  # sanitizers it alone takes minutes, and the same code paths run in the other hls_alloc tests.
+  # The Verilator models (generated C++ of the RTL, checked bit for bit in the Release pass) are
+  # left out of this configuration: under the sanitizers they would double the suite's time
+  # without covering project code. The 10,000-request fixed-point comparison runs in the Release
+  # pass only: under the sanitizers it alone takes minutes, and the same code paths run in the
+  # other hls_alloc tests.
+  tva_build "$ROOT/build/sanitize" -DTVA_SANITIZE=ON -DTVA_BUILD_RTL=OFF
   (cd "$ROOT/build/sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j "$JOBS" -LE slow -E '^FxPso\.CostGapToGoldenPso$' "${ARGS[@]}")
 fi

@@ -16,6 +16,10 @@ add_library(tva_tb STATIC
   report.cpp)
 target_include_directories(tva_tb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tva_tb PUBLIC tva_control tva_plant tva_alloc tva_hls_alloc PRIVATE tva_warnings)
+if(TARGET tva_tb_rtl)
+  target_link_libraries(tva_tb PUBLIC tva_tb_rtl)
+  target_compile_definitions(tva_tb PUBLIC TVA_HAVE_RTL=1)
+endif()
 
 # Programs land in <build>/tb/ (scripts/run.sh calls build/tb/tva_report).
 add_executable(tva_sim apps/tva_sim.cpp apps/cli.cpp)

@@ -1,5 +1,6 @@
 #include "report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,9 @@
 
 #include "alloc/csim_allocator.hpp"
 #include "alloc/mpc_allocators.hpp"
+#ifdef TVA_HAVE_RTL
+#include "rtl/rtl_allocator.hpp"
+#endif
 #include "trace_io.hpp"
 
 namespace tva {
@@ -17,24 +21,27 @@ std::unique_ptr<Allocator> make_allocator_with(const std::string& name, const Ve
   if (name == "mpc_golden") return std::make_unique<MpcGoldenAllocator>(vp, MpcConfig{}, pso);
   // The fixed-point C simulation has the one configuration of hls/alloc/config.hpp.
   if (name == "mpc_csim") return std::make_unique<hls::CsimAllocator>();
+#ifdef TVA_HAVE_RTL
+  // The Verilated RTL top, called directly (no serial link).
+  if (name == "mpc_rtl_core") return std::make_unique<rtl::RtlAllocator>();
+#endif
   return make_allocator(name, vp);
 }
 
-RunResult run_one(const Scenario& sc, const std::string& allocator, const PsoConfig& pso,
-                  const ControlParams& cp, bool record_requests,
-                  const std::function<void(int, int)>& progress) {
+RunResult run_with(const Scenario& sc, Allocator& alloc, const ControlParams& cp,
+                   bool record_requests, const std::function<void(int, int)>& progress) {
   const VehicleParams vp{};
-  std::unique_ptr<Allocator> alloc = make_allocator_with(allocator, vp, pso);
+  const std::string name(alloc.name());
   LoopOptions opt;
-  opt.steering_compensation = allocator != "none";
+  opt.steering_compensation = name != "none";
   opt.record_requests = record_requests;
-  ClosedLoop loop(sc, *alloc, vp, cp, opt);
+  ClosedLoop loop(sc, alloc, vp, cp, opt);
   const auto t0 = std::chrono::steady_clock::now();
   loop.run(progress);
   const auto t1 = std::chrono::steady_clock::now();
   RunResult r;
   r.scenario = sc;
-  r.allocator = allocator;
+  r.allocator = name;
   r.metrics = compute_metrics(loop, vp);
   r.trace = loop.trace();
   r.requests = loop.requests();
@@ -43,6 +50,30 @@ RunResult run_one(const Scenario& sc, const std::string& allocator, const PsoCon
   r.aborted = loop.aborted();
   r.wall_s = std::chrono::duration<double>(t1 - t0).count();
   return r;
+}
+
+RunResult run_one(const Scenario& sc, const std::string& allocator, const PsoConfig& pso,
+                  const ControlParams& cp, bool record_requests,
+                  const std::function<void(int, int)>& progress) {
+  const VehicleParams vp{};
+  std::unique_ptr<Allocator> alloc = make_allocator_with(allocator, vp, pso);
+  return run_with(sc, *alloc, cp, record_requests, progress);
+}
+
+TorqueComparison compare_torques(const std::vector<TraceRow>& a, const std::vector<TraceRow>& b) {
+  TorqueComparison c;
+  const std::size_t n = std::min(a.size(), b.size());
+  c.steps_compared = n;
+  c.length_differs = a.size() != b.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    bool same = true;
+    for (int i = 0; i < kWheels; ++i) same = same && a[k].tc[i] == b[k].tc[i];
+    if (!same) {
+      if (c.steps_mismatched == 0) c.first_mismatch = static_cast<long long>(k);
+      ++c.steps_mismatched;
+    }
+  }
+  return c;
 }
 
 Json scenario_json(const Scenario& sc, const DlcCourse& course) {
@@ -188,6 +219,20 @@ std::string report_markdown(const Json& report) {
           " cost is evaluated in double by the golden model. gap = 100 (J_fx - J_golden) /"
           " J_golden. cycles_per_solve_model: hls/alloc/cycle_model.hpp.\n\n"
           "| key | value |\n|---|---|\n";
+    for (const auto& [k, v] : *q->members()) {
+      if (v.is_object() || v.is_array()) continue;
+      md << "| " << k << " | " << v.dump() << " |\n";
+    }
+    md << "\n";
+  }
+  if (const Json* q = report.find("rtl"); q && q->members()) {
+    md << "## RTL allocator (mpc_rtl_core) in the loop\n\n";
+    md << "The Verilated RTL top (rtl/top/tva_pso_mpc) called directly by the closed loop of"
+          " each scenario (no serial link); its torques are compared with mpc_csim's at every"
+          " step, bit for bit. cycles_per_solve is counted on the RTL (request edge to response"
+          " pulse), cycles_per_solve_model is hls/alloc/cycle_model.hpp; sim_cycles_per_s is"
+          " Verilator's speed over the whole closed loop (plant and controller included) on this"
+          " machine.\n\n| key | value |\n|---|---|\n";
     for (const auto& [k, v] : *q->members()) {
       if (v.is_object() || v.is_array()) continue;
       md << "| " << k << " | " << v.dump() << " |\n";

@@ -15,7 +15,8 @@
 namespace tva {
 
 // Allocator by name: make_allocator()'s (none, sca, mpc_golden, mpc_exact), with the PSO settings
-// for "mpc_golden", and "mpc_csim", the fixed-point C simulation of hls/alloc.
+// for "mpc_golden", "mpc_csim", the fixed-point C simulation of hls/alloc, and (when the RTL is
+// built, TVA_HAVE_RTL) "mpc_rtl_core", the Verilated RTL top called directly.
 std::unique_ptr<Allocator> make_allocator_with(const std::string& name, const VehicleParams& vp,
                                                const PsoConfig& pso);
 
@@ -35,6 +36,19 @@ struct RunResult {
 RunResult run_one(const Scenario& sc, const std::string& allocator, const PsoConfig& pso = {},
                   const ControlParams& cp = {}, bool record_requests = false,
                   const std::function<void(int, int)>& progress = {});
+
+// The same closed loop on an allocator the caller owns (to read its state afterwards).
+RunResult run_with(const Scenario& sc, Allocator& alloc, const ControlParams& cp = {},
+                   bool record_requests = false, const std::function<void(int, int)>& progress = {});
+
+// Step-by-step comparison of the commanded torques of two runs (bit-exact: the torques of the
+// fixed-point allocators are exact dyadic values).
+struct TorqueComparison {
+  std::size_t steps_compared = 0, steps_mismatched = 0;
+  long long first_mismatch = -1;  // step index, -1: none
+  bool length_differs = false;
+};
+TorqueComparison compare_torques(const std::vector<TraceRow>& a, const std::vector<TraceRow>& b);
 
 // {"mu", "speed_kmh", "grade", ..., "course": {lanes, cones}, "allocators": {}} for a scenario.
 Json scenario_json(const Scenario& sc, const DlcCourse& course);

@@ -9,7 +9,7 @@
 // clock apart; 1/V, exp_small, 1/h, exp_neg and 1/y each have their own unit. Stage s of wheel
 // i is written at edge 1 + s + i (edge 1 = the request register); a product stage is one
 // register (product and its AC_RND/AC_SAT narrowing, kMulLatency = 1). E = kExpLatency,
-// R = kRecipLatency, G = max(E, R):
+// R = kRecipLatency, G = max(E, R), H = kHorizon:
 //   1                dfz = Fz / Fz0 - 1
 //   2                pkx3 dfz (exp_small issues);  lin = pkx1 + pkx2 dfz
 //   2 + E            exp(pkx3 dfz) out of the unit (lin delayed to meet it)
@@ -17,34 +17,43 @@
 //   4 + E            Ck = Fz h;  coef = c1 + c2 (kappa + 1)
 //   5 + E            coef Ck (exact);  gain = (d/2) side Ck
 //   6 + E            y = coef Ck / V (1/V issued at edge 2, ready at 1 + R);  exp_neg, 1/y issue
-//   7 + 2E           Phi = PhiT(exp(-y))
+//   7 + 2E           Phi = PhiT(exp(-y)) (the PhiT register)
+//   7 + 2E + j       X_j = Phi X_{j-1}, j = 1..H (X_0 = x0 = kappa)
+//   8 + 2E + j       g_i X_{j,i} added to the running sum of MzX_j (exact; wheel 0 starts it);
+//                    wheel 3's pass rounds it into MzX_j
 //   4 + E + R        klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
 //   6 + E + G        y^2, y^3 of the series, exp(-y) and 1/y aligned
 //   7 + E + G        g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
 //   8 + E + G        Gamma = b Ts g (b Ts = BTsCoef / V registered at 2 + R)
+//   8 + E + G + k    G_k = Phi G_{k-1}, k = 1..H-1 (G_0 = Gamma)
+//   9 + E + G + m    M_m = g G_m, m = 0..H-1
 //   beside the wheels: Tt and t_prev clamps, x0, Mz_ref [kNm] at edge 2; SCA warm start (one
 //   product, then compares and adds) at edge 3.
-//   => setup_cycles() = 8 + E + G + kWheels = 25: wheel 3's Gamma is written at edge 25, with
-//   done_o.
+//   => setup_cycles() = 8 + E + G + H + kWheels = 28: wheel 3's M_{H-1} is written at edge 28,
+//   with done_o (MzX_H at edge 8 + 2E + H + kWheels = 27).
 // SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
 // Iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the evaluator
 // pipeline one per clock (slots 0..P-1); particle p's compare and pbest write (stage L) is at slot
 // p + L - 1; the synchronous gbest waits for the last particle to leave (slot P + L - 2), and slot
 // P + L - 1 hands the iteration's gbest position to the next iteration's moves (double buffer)
 // while particle 0's x, v, pbest are read (registered memory reads); so an iteration takes P + L
-// cycles. Pipeline stages (L = FxConfig::eval_latency = 12):
-//   1  lane words, r1 r2, c1 r1 and c2 r2 (iteration 0: u, lo + R u, or the warm-start coordinates)
-//   2  w V, c1 r1 (pbest - X), c2 r2 (gbest - X)
-//   3  V sum and clamp, X + V and clamp
-//   4  coords -> torques (FL FR RL rounded, RR by subtraction), box clamp
-//   5  repair pass 1 (residual, free wheels, r (1/n), move)
-//   6  repair pass 2
-//   7  repair pass 3
-//   8  torques -> coords write-back; u^2, du^2; x1 = Phi x0 + Gamma u0
-//   9  x2 = Phi x1 + Gamma u1; Mz1 = sum g x1; dead zone d1
-//   10 x3; Mz2, d2; err1^2
-//   11 Mz3, d3, err2^2, err3^2, x3^2; sums of squares
-//   12 weight products, adder tree into CostT, compare with pbest_p (write) and the running gbest
+// cycles. Pipeline stages (L = FxConfig::eval_latency = 12): stages 1..L-1 are the evaluator
+// rtl/swarm/tva_pso_eval.sv (one register each: tva_eval_move 1-2, tva_eval_c2t 3,
+// tva_eval_repair_pass 4-6, tva_eval_cost 7-11), stage L is tva_swarm's compare:
+//   1  lane words -> r1, r2; c1 r1, c2 r2; w V; pbest - X, gbest - X (iteration 0: lo + R u, or
+//      the warm-start coordinates as given)
+//   2  V = w V + c1 r1 (pbest - X) + c2 r2 (gbest - X), clamp to +-vmax; X + V, clamp to the box
+//   3  coords -> torques (FL FR RL rounded, RR by subtraction), box clamp
+//   4  repair pass 1 (residual, free wheels, r (1/n), move)
+//   5  repair pass 2
+//   6  repair pass 3
+//   7  products G_{j-l} u_l (G_0 = Gamma) and M_{j-l} u_l (all 18x18); u^2, du^2 and their sums;
+//      torques -> coords of the repaired plan (the position written back)
+//   8  x(k+j) = X_j + sum G u and Mz(k+j) = MzX_j + sum M u, exact
+//   9  dead zone d = SlipT(x -+ klim); x(k+3) into XTermT; err = ErrT(Mz_ref - Mz)
+//   10 err^2, d^2, x(k+3)^2 and their sums
+//   11 weight products, adder tree into CostT
+//   12 compare with pbest_p (write of x, v, pbest) and the running gbest
 // Final response: the last iteration's hand-over slot reads the gbest plan from the pbest memory;
 // output register (1). kFinalCycles = 2: the start register and the output register.
 #ifndef TVA_HLS_ALLOC_CYCLE_MODEL_HPP
@@ -66,22 +75,32 @@ inline constexpr int kFinalCycles = 2;
 constexpr int setup_cycles() {
   static_assert(kMulLatency == 1, "the set-up RTL registers each product stage once");
   const int request = 1;  // edge 1: the request register
-  // Stage of y: dfz, arg, exp_small, h, Ck, coef Ck, y.
-  const int y_stage = 2 * kMulLatency + kExpLatency + 4 * kMulLatency;
+  // One register each: the product stages, and the PhiT narrowing of exp(-y).
+  const int dfz = kMulLatency, arg = kMulLatency, h = kMulLatency, ck = kMulLatency;
+  const int coef_ck = kMulLatency, y = kMulLatency, g = kMulLatency, gamma = kMulLatency;
+  const int inv_h_mu = kMulLatency, phi_reg = 1;
+  const int y_stage = dfz + arg + kExpLatency + h + ck + coef_ck + y;
   // exp(-y) and 1/y side by side, then g and Gamma.
   const int g_inputs = kExpLatency > kRecipLatency ? kExpLatency : kRecipLatency;
-  const int gamma_stage = y_stage + g_inputs + 2 * kMulLatency;
+  const int gamma_stage = y_stage + g_inputs + g + gamma;
   // klim chain: dfz, arg, exp_small, h, 1/h, mu / h.
-  const int klim_stage = 2 * kMulLatency + kExpLatency + kMulLatency + kRecipLatency + kMulLatency;
-  const int last_stage = gamma_stage > klim_stage ? gamma_stage : klim_stage;
+  const int klim_stage = dfz + arg + kExpLatency + h + kRecipLatency + inv_h_mu;
+  // Response form: G_1 .. G_{H-1} after Gamma (one product each), then M_{H-1} = g G_{H-1}.
+  const int g_chain = (kHorizon - 1) * kMulLatency, m_product = kMulLatency;
+  const int m_stage = gamma_stage + g_chain + m_product;
+  // X_1 .. X_H after Phi (one product each), then the last g_i X_{H,i} into MzX_H.
+  const int phi_stage = y_stage + kExpLatency + phi_reg;
+  const int x_chain = kHorizon * kMulLatency, mzx_product = kMulLatency;
+  const int mzx_stage = phi_stage + x_chain + mzx_product;
+  // The once-per-request 1/V (issued at edge 2, ready after edge 1 + R) is there for wheel 0's
+  // y stage. M_{H-1} is always the last output (its stage minus MzX_H's is G - E >= 0, minus
+  // Gamma's H, minus klim's 4 + G - R + H), so the RTL's done_o is timed on it.
+  static_assert(request + kRecipLatency <= y_stage, "1/V must be ready for wheel 0's y");
+  static_assert(m_stage >= mzx_stage && m_stage > gamma_stage && m_stage > klim_stage,
+                "M_{H-1} is the last output");
   const int wheels_stagger = kWheels - 1;
-  return request + last_stage + wheels_stagger;
+  return request + m_stage + wheels_stagger;
 }
-// The once-per-request 1/V (issued at edge 2, ready after edge 1 + R) is there for wheel 0's y
-// stage. Gamma is always the last output (gamma_stage - klim_stage = 4 + G - R > 0), so the
-// RTL's done_o is timed on it.
-static_assert(1 + kRecipLatency <= 2 * kMulLatency + kExpLatency + 4 * kMulLatency,
-              "1/V must be ready for wheel 0's y");
 
 template <class Cfg = FxConfig>
 constexpr int iteration_cycles() {
@@ -96,8 +115,8 @@ constexpr int solve_cycles() {
 
 // Names of the evaluator's pipeline stages; their number is the latency L.
 inline constexpr std::array<std::string_view, 12> kEvalStages{
-    "rng_cr", "vel_products", "vel_pos_update", "coords_to_torques", "repair_1", "repair_2",
-    "repair_3", "coords_writeback_x1", "x2_mz1", "x3_mz2", "mz3_squares", "cost_compare"};
+    "move_products", "move_update", "coords_to_torques", "repair_1", "repair_2", "repair_3",
+    "response_products", "x_mz_sums", "dead_zone_err", "squares", "weights_tree", "compare"};
 static_assert(kEvalStages.size() == FxConfig::eval_latency, "the stage list defines L");
 
 inline constexpr int kCycleBudget = 2000;

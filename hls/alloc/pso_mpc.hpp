@@ -36,6 +36,7 @@
 #define TVA_HLS_ALLOC_PSO_MPC_HPP
 
 #include <cstdint>
+#include <type_traits>
 
 #include "alloc/config.hpp"
 #include "alloc/fx_math.hpp"
@@ -117,6 +118,10 @@ struct SetupInternalsT {
   using TwentyFourthT = ac_fixed<18, -4, false>;
   static constexpr long long sixth_raw = (1LL << 20) / 6 + 1;
   static constexpr long long twentyfourth_raw = (1LL << 22) / 24 + 1;
+  // response_coefficients(): MzX_j before its rounding, the exact sum of the four g_i X_{j,i}
+  // (a product has the sum of the operands' widths and integer bits; each of the two adder
+  // levels adds one bit).
+  using MzXSumT = ac_fixed<Cfg::GainT::width + Cfg::XAccT::width + 2, Cfg::GainT::i_width + Cfg::XAccT::i_width + 2, true>;
 };
 
 // SCA warm start (see config.hpp ScaGainT): computed beside the set-up, from the clamped Tt.
@@ -166,8 +171,11 @@ void response_coefficients(FxModelT<Cfg>& m) {
   }
   [[maybe_unused]] RESPONSE_MZ:
   for (int j = 0; j < kHorizon; ++j) {
-    m.mzx[j] = typename C::MzAccT((m.gain[0] * m.xs[j][0] + m.gain[1] * m.xs[j][1]) +
-                                   (m.gain[2] * m.xs[j][2] + m.gain[3] * m.xs[j][3]));
+    const auto sum = (m.gain[0] * m.xs[j][0] + m.gain[1] * m.xs[j][1]) +
+                     (m.gain[2] * m.xs[j][2] + m.gain[3] * m.xs[j][3]);
+    static_assert(std::is_same_v<std::remove_const_t<decltype(sum)>, typename SetupInternalsT<Cfg>::MzXSumT>,
+                  "MzXSumT names the exact sum");
+    m.mzx[j] = typename C::MzAccT(sum);
   }
 }
 

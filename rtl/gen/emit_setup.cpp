@@ -1,6 +1,6 @@
 // emit_setup.cpp - section "setup" of tva_cfg_pkg (see sv_emitter.hpp): the internal types and
-// constants of setup_model() and sca_allocation() (hls/alloc/pso_mpc.hpp SetupInternalsT) that
-// the set-up RTL (rtl/setup/) needs beyond the config section.
+// constants of setup_model(), sca_allocation() and response_coefficients() (hls/alloc/pso_mpc.hpp
+// SetupInternalsT) that the set-up RTL (rtl/setup/) needs beyond the config section.
 #include "alloc/pso_mpc.hpp"
 #include "sv_emitter.hpp"
 
@@ -17,6 +17,7 @@ void emit_setup(SvEmitter& e) {
   e.raw("SerSixthRaw", Si::SixthT::width, Si::sixth_raw);
   e.fixed_type<Si::TwentyFourthT>("SerTwentyFourth", "1/24 of the Gamma series");
   e.raw("SerTwentyFourthRaw", Si::TwentyFourthT::width, Si::twentyfourth_raw);
+  e.fixed_type<Si::MzXSumT>("MzXSum", "MzX_j before its rounding: sum of the four g_i X_{j,i}, exact");
 }
 
 }  // namespace tva::rtlgen

@@ -1,6 +1,7 @@
 // emit_swarm.cpp - section "swarm" of tva_cfg_pkg (see sv_emitter.hpp): the internal types of the
 // particle evaluator (rtl/swarm/tva_pso_eval.sv and its tva_eval_* submodules), named next to
-// their use in hls/alloc/pso_mpc.hpp (init_position, coords_to_torques, repair, cost).
+// their use in hls/alloc/pso_mpc.hpp (init_position, coords_to_torques, repair, cost), and the
+// compile-time bounds that let tva_eval_cost.sv sum x and Mz exactly (below).
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
@@ -10,8 +11,38 @@
 
 namespace tva::rtlgen {
 
+namespace {
+
+// tva_eval_cost.sv forms x(k+j) and Mz(k+j) as exact sums, where cost() saturates at every
+// `x += G u` (XAccT) and `mz += M u` (MzAccT). Both give the same cost for every model and plan
+// in the types' ranges if, once an addition has saturated, the remaining products cannot bring
+// x -+ klim back inside SlipT's or XTermT's range, nor Mz_ref - Mz inside ErrT's: then the
+// AC_SAT of those conversions gives the same value for the C++ x, Mz and the exact ones (beyond
+// that point both lie on the same side, at least this far out). Bounds from the types alone
+// (any raw pattern): |G u| <= 2^(GammaI + TorqueI - 1) (Gamma unsigned), |M u| <= 2^(MCoefI - 1 +
+// TorqueI - 1), klim < 2^KlimI, |Mz_ref| <= 2^(MzI - 1).
+using C = hls::FxConfig;
+constexpr double kGuMax = hls::cfg::pow2(C::GammaT::i_width + C::TorqueT::i_width - 1);
+constexpr double kMuMax = hls::cfg::pow2(C::MCoefT::i_width - 1 + C::TorqueT::i_width - 1);
+// |x| after a saturation and the remaining H - 1 additions of a step at most, minus klim.
+constexpr double kXAfterSat = hls::cfg::pow2(C::XAccT::i_width - 1) -
+                              hls::cfg::pow2(-(C::XAccT::width - C::XAccT::i_width)) -
+                              (C::horizon - 1) * kGuMax - hls::cfg::pow2(C::KlimT::i_width);
+static_assert(C::GmT::width == C::GammaT::width && C::GmT::i_width == C::GammaT::i_width && !C::GammaT::sign &&
+              !C::KlimT::sign && C::TorqueT::sign && C::MCoefT::sign);
+static_assert(kXAfterSat >= hls::cfg::pow2(C::SlipT::i_width - 1) &&
+                  kXAfterSat >= hls::cfg::pow2(C::XTermT::i_width - 1),
+              "tva_eval_cost.sv: a saturated x must stay beyond SlipT and XTermT (exact sums)");
+// |Mz| after a saturation and the remaining H Wheels - 1 additions at most, minus |Mz_ref|.
+constexpr double kErrAfterSat = hls::cfg::pow2(C::MzAccT::i_width - 1) -
+                                hls::cfg::pow2(-(C::MzAccT::width - C::MzAccT::i_width)) -
+                                (C::horizon * C::wheels - 1) * kMuMax - hls::cfg::pow2(C::MzT::i_width - 1);
+static_assert(kErrAfterSat >= hls::cfg::pow2(C::ErrT::i_width - 1),
+              "tva_eval_cost.sv: a saturated Mz must leave Mz_ref - Mz beyond ErrT (exact sums)");
+
+}  // namespace
+
 void emit_swarm(SvEmitter& e) {
-  using C = hls::FxConfig;
   // The RTL applies 1/2 and 1/4 as exact rescalings (more fraction bits, same pattern).
   if (hls::detail::kHalf.to_double() != 0.5 || hls::C2tTypesT<C>::FourthT(0.25).to_double() != 0.25)
     throw std::runtime_error("swarm: the constants 1/2 and 1/4 must be exact (raw 1)");

@@ -1,12 +1,17 @@
 // tva_setup.sv - per-solve model set-up of the allocator: FxModelT from a request, bit for bit
 // as hls/alloc/pso_mpc.hpp setup_model() (eq. (10) stiffness, slip limit, Phi, Gamma, yaw-moment
-// gains, clamps, and the SCA warm start of sca_allocation()).
+// gains, clamps, the SCA warm start of sca_allocation(), and the response form of the
+// prediction of response_coefficients(): G_k, M_m, X_j, MzX_j).
 //
 // Use: drive the request fields and start_i = 1 for one clock while idle; that edge (edge 1) is
 // the request register. done_o pulses for one clock after edge tva_cfg_pkg::SetupCycles; from
 // then on the outputs hold the model until the next accepted start_i (the swarm reads them for a
 // whole solve). start_i while a set-up is running is ignored. Flat vectors: element k of a
-// wheel vector at [k*W +: W], wheels FL FR RL RR.
+// wheel vector at [k*W +: W], wheels FL FR RL RR; the response form (step-major, H = Horizon):
+//   gm_o  element (k, i) at [(k*Wheels + i)*GmW +: GmW]        G_{k+1}, k = 0..H-2
+//   mc_o  element (m, i) at [(m*Wheels + i)*MCoefW +: MCoefW]  M_m,     m = 0..H-1
+//   xs_o  element (j, i) at [(j*Wheels + i)*XAccW +: XAccW]    X_{j+1}, j = 0..H-1
+//   mzx_o element j      at [j*MzAccW +: MzAccW]               MzX_{j+1}
 //
 // Schedule (hls/alloc/cycle_model.hpp setup_cycles() states the same): the four wheels stream
 // through one pipeline one clock apart; stage s of wheel i is written at edge 1 + s + i. Every
@@ -23,7 +28,15 @@
 //   StKl             klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
 //   StSer            y^2, y^3 of the series (y < 2^SmallYLog2), beside exp(-y) and 1/y
 //   StG              g = series or (1 - exp(-y)) / y
-//   StGamma          Gamma = b Ts g -> gamma_o; wheel Wheels-1 here at edge SetupCycles
+//   StGamma          Gamma = b Ts g -> gamma_o
+//   StGamma + k      G_k = Phi G_{k-1} -> gm_o (k = 1..H-1, G_0 = Gamma)
+//   StM0 + m         M_m = g G_m -> mc_o (StM0 = StGamma + 1, m = 0..H-1); wheel Wheels-1's
+//                    M_{H-1} is the last output, at edge SetupCycles
+//   StX0 + j         X_j = Phi X_{j-1} -> xs_o (StX0 = StPhiO, j = 1..H, X_0 = x0)
+//   StX0 + 1 + j     g_i X_{j,i} added to the exact running sum of MzX_j (wheel 0 starts it);
+//                    wheel Wheels-1 rounds it -> mzx_o
+// Phi, g and x0 of the wheel in front of a response-form stage are read from the output
+// registers (written earlier in the same set-up); G and X travel down their own pipelines.
 // 1/V (its own reciprocal unit, from the request register), b Ts = BTsCoef / V, the clamps of
 // Tt and t_prev, x0, Mz_ref [kNm] and the SCA warm start are computed once per request beside
 // the wheel pipeline.
@@ -34,6 +47,7 @@
 // parameter.
 module tva_setup #(
   parameter int Wheels    = tva_cfg_pkg::Wheels,
+  parameter int Horizon   = tva_cfg_pkg::Horizon,
   parameter int KappaW    = tva_cfg_pkg::KappaW,
   parameter int FzW       = tva_cfg_pkg::FzW,
   parameter int MuW       = tva_cfg_pkg::MuW,
@@ -45,11 +59,14 @@ module tva_setup #(
   parameter int GammaW    = tva_cfg_pkg::GammaW,
   parameter int GainW     = tva_cfg_pkg::GainW,
   parameter int KlimW     = tva_cfg_pkg::KlimW,
-  parameter int SlipW     = tva_cfg_pkg::SlipW,
   parameter int CkW       = tva_cfg_pkg::CkW,
   parameter int MzW       = tva_cfg_pkg::MzW,
   parameter int InvSpeedW = tva_cfg_pkg::InvSpeedW,
-  parameter int StatusW   = tva_cfg_pkg::StatusW
+  parameter int StatusW   = tva_cfg_pkg::StatusW,
+  parameter int GmW       = tva_cfg_pkg::GmW,
+  parameter int MCoefW    = tva_cfg_pkg::MCoefW,
+  parameter int XAccW     = tva_cfg_pkg::XAccW,
+  parameter int MzAccW    = tva_cfg_pkg::MzAccW
 ) (
   input  logic                      clk_i,
   input  logic                      rst_ni,
@@ -66,14 +83,19 @@ module tva_setup #(
   output logic [Wheels*GammaW-1:0]  gamma_o,
   output logic [Wheels*GainW-1:0]   gain_o,
   output logic [Wheels*KlimW-1:0]   klim_o,
-  output logic [Wheels*SlipW-1:0]   x0_o,
+  output logic [Wheels*KappaW-1:0]  x0_o,      // kappa of the request (X_0)
   output logic [Wheels*CkW-1:0]     ck_o,
   output logic [Wheels*TorqueW-1:0] tprev_o,   // t_prev clamped to +-Te_max
   output logic [TotalW-1:0]         ttc_o,     // Tt clamped to +-4 Te_max
   output logic [MzW-1:0]            mzr_o,     // Mz_ref [kNm]
   output logic [InvSpeedW-1:0]      inv_v_o,
   output logic [StatusW-1:0]        status_o,  // 1 = Tt clamped
-  output logic [Wheels*TorqueW-1:0] sca_o      // SCA warm start
+  output logic [Wheels*TorqueW-1:0] sca_o,     // SCA warm start
+  // response form of the prediction (layout in the banner)
+  output logic [(Horizon-1)*Wheels*GmW-1:0] gm_o,
+  output logic [Horizon*Wheels*MCoefW-1:0]  mc_o,
+  output logic [Horizon*Wheels*XAccW-1:0]   xs_o,
+  output logic [Horizon*MzAccW-1:0]         mzx_o
 );
   // ---------------------------------------------------------------- names from the package
   localparam int KappaF = tva_cfg_pkg::KappaF;
@@ -103,6 +125,14 @@ module tva_setup #(
   localparam int Y2F = tva_cfg_pkg::SerY2F;
   localparam int Y3W = tva_cfg_pkg::SerY3W;
   localparam int Y3F = tva_cfg_pkg::SerY3F;
+  localparam int PhiF = tva_cfg_pkg::PhiF;
+  localparam int GainF = tva_cfg_pkg::GainF;
+  localparam int GmF = tva_cfg_pkg::GmF;
+  localparam int MCoefF = tva_cfg_pkg::MCoefF;
+  localparam int XAccF = tva_cfg_pkg::XAccF;
+  localparam int MzAccF = tva_cfg_pkg::MzAccF;
+  localparam int MzXSumW = tva_cfg_pkg::MzXSumW;
+  localparam int MzXSumF = tva_cfg_pkg::MzXSumF;
 
   // Package constants used in logic, as local copies (a tva_cfg_pkg:: constant in an expression
   // makes Verilator 5.006 -Wall report every unused package parameter).
@@ -139,9 +169,12 @@ module tva_setup #(
   localparam int StSer = StY + GLat;
   localparam int StG = StSer + 1;
   localparam int StGamma = StG + 1;
-  // Last edge: wheel Wheels-1 leaves StGamma. Equals tva_cfg_pkg::SetupCycles (the bench checks
+  localparam int StM0 = StGamma + 1;          // M_m at StM0 + m; G_k at StGamma + k
+  localparam int StX0 = StPhiO;               // X_j at StX0 + j; MzX_j's sum at StX0 + 1 + j
+  localparam int StLast = StM0 + Horizon - 1;  // M_{H-1}, the last output
+  // Last edge: wheel Wheels-1 leaves StLast. Equals tva_cfg_pkg::SetupCycles (the bench checks
   // done_o against it; hls/alloc/cycle_model.hpp derives it the same way).
-  localparam int LastEdge = StGamma + Wheels;
+  localparam int LastEdge = StLast + Wheels;
   localparam int CntW = $clog2(LastEdge + 1);
   localparam int WIdxW = $clog2(Wheels);
 
@@ -150,6 +183,13 @@ module tva_setup #(
   end
   if (tva_cfg_pkg::MulLatency != 1 || 1 + RecLat > StY) begin : g_check_latency
     $error("tva_setup: written for one-register products and 1/V ready before wheel 0's y");
+  end
+  if (StX0 + 1 + Horizon > StLast || StKl >= StLast) begin : g_check_last
+    $error("tva_setup: written for M_{H-1} as the last output (done_o is timed on it)");
+  end
+  if (GmW != GammaW || GmF != tva_cfg_pkg::GammaF || tva_cfg_pkg::GmS != tva_cfg_pkg::GammaS
+      || MzXSumF != GainF + XAccF) begin : g_check_types
+    $error("tva_setup: written for GmT = GammaT and MzXSumT = the exact sum of g X (pso_mpc.hpp)");
   end
 
   // ---------------------------------------------------------------- control
@@ -235,11 +275,10 @@ module tva_setup #(
     u_bts_q (.in_i(bts_p), .out_o(bts_d));
   always_ff @(posedge clk_i) bts_q <= bts_d;
 
-  // Tt clamp and status, t_prev clamp, x0, Mz_ref in kNm: written at edge 2.
+  // Tt clamp and status, t_prev clamp, x0 (= kappa), Mz_ref in kNm: written at edge 2.
   logic [TotalW-1:0]                 ttc_d;
   logic [StatusW-1:0]   status_d;
   logic [Wheels*TorqueW-1:0]         tprev_d;
-  logic [Wheels*SlipW-1:0]           x0_d;
   localparam int MzPW = MzRefW + tva_cfg_pkg::InvScaleW;
   localparam int MzPF = tva_cfg_pkg::MzRefF + tva_cfg_pkg::InvScaleF;
   logic [MzPW-1:0]                   mzr_p;
@@ -263,8 +302,6 @@ module tva_setup #(
     assign tprev_d[i*TorqueW +: TorqueW] =
         (tp > signed'(TeMax)) ? TeMax
       : ((tp < -signed'(TeMax)) ? TorqueW'(-signed'(TeMax)) : TorqueW'(tp));
-    tva_setup_quant #(.InW(KappaW), .InS(1), .Drop(KappaF - tva_cfg_pkg::SlipF), .OutW(SlipW), .OutS(1), .Sat(1))
-      u_x0_q (.in_i(req_kappa_q[i*KappaW +: KappaW]), .out_o(x0_d[i*SlipW +: SlipW]));
   end
 
   tva_setup_mul #(.AW(MzRefW), .AS(1), .BW(tva_cfg_pkg::InvScaleW), .BS(0)) u_mzr_mul (
@@ -277,7 +314,7 @@ module tva_setup #(
       ttc_o <= ttc_d;
       status_o <= status_d;
       tprev_o <= tprev_d;
-      x0_o <= x0_d;
+      x0_o <= req_kappa_q;
       mzr_o <= mzr_d;
     end
     if (done_d) inv_v_o <= inv_v;
@@ -507,6 +544,85 @@ module tva_setup #(
   tva_setup_quant #(.InW(GmPW), .InS(0), .Drop(GmPF - tva_cfg_pkg::GammaF), .OutW(GammaW), .OutS(0), .Sat(1))
     u_gm_q (.in_i(gm_p), .out_o(gamma_d));
 
+  // ---------------------------------------------------------------- response form
+  // G chain: entry k of gch holds G_k of the wheel at stage StGamma + k (G_0 = Gamma; GmT =
+  // GammaT, checked above). G_k = GmT(Phi G_{k-1}) (product F = PhiF + GmF).
+  localparam int GkPW = PhiW + GmW;
+  logic [Horizon*GmW-1:0] gch_d, gch_q;
+  assign gch_d[0 +: GmW] = gamma_d;
+  for (genvar k = 1; k < Horizon; k++) begin : g_gk
+    logic [WIdxW-1:0] w;
+    logic [PhiW-1:0]  phi_k;
+    logic [GkPW-1:0]  gk_p;
+    assign w = wheel_at(cyc_q, CntW'(StGamma + k));
+    assign phi_k = phi_o[w*PhiW +: PhiW];
+    tva_setup_mul #(.AW(PhiW), .AS(0), .BW(GmW), .BS(0)) u_gk_mul (
+      .a_i(phi_k), .b_i(gch_q[(k-1)*GmW +: GmW]), .p_o(gk_p));
+    tva_setup_quant #(.InW(GkPW), .InS(0), .Drop(PhiF + GmF - GmF), .OutW(GmW), .OutS(0), .Sat(1))
+      u_gk_q (.in_i(gk_p), .out_o(gch_d[k*GmW +: GmW]));
+  end
+  always_ff @(posedge clk_i) gch_q <= gch_d;
+
+  // M_m = MCoefT(g G_m) at stage StM0 + m (product F = GainF + GmF, signed).
+  localparam int MmPW = GainW + GmW;
+  logic [Horizon*MCoefW-1:0] mc_d;
+  for (genvar m = 0; m < Horizon; m++) begin : g_mm
+    logic [WIdxW-1:0] w;
+    logic [MmPW-1:0]  mm_p;
+    assign w = wheel_at(cyc_q, CntW'(StM0 + m));
+    tva_setup_mul #(.AW(GainW), .AS(1), .BW(GmW), .BS(0)) u_mm_mul (
+      .a_i(gain_o[w*GainW +: GainW]), .b_i(gch_q[m*GmW +: GmW]), .p_o(mm_p));
+    tva_setup_quant #(.InW(MmPW), .InS(1), .Drop(GainF + GmF - MCoefF), .OutW(MCoefW), .OutS(1), .Sat(1))
+      u_mm_q (.in_i(mm_p), .out_o(mc_d[m*MCoefW +: MCoefW]));
+  end
+
+  // X chain: entry j of xch holds X_{j+1} of the wheel at stage StX0 + 1 + j.
+  // X_0 = XAccT(x0); X_{j+1} = XAccT(Phi X_j) (product F = PhiF + XAccF).
+  localparam int XjPW = PhiW + XAccW;
+  logic [WIdxW-1:0]          w_x0;
+  logic [XAccW-1:0]          xs0;
+  logic [Horizon*XAccW-1:0]  xch_d, xch_q;
+  assign w_x0 = wheel_at(cyc_q, CntW'(StX0 + 1));
+  tva_setup_quant #(.InW(KappaW), .InS(1), .Drop(KappaF - XAccF), .OutW(XAccW), .OutS(1), .Sat(1))
+    u_xs0_q (.in_i(x0_o[w_x0*KappaW +: KappaW]), .out_o(xs0));
+  for (genvar j = 0; j < Horizon; j++) begin : g_xj
+    logic [WIdxW-1:0] w;
+    logic [XAccW-1:0] x_prev;
+    logic [XjPW-1:0]  xj_p;
+    assign w = wheel_at(cyc_q, CntW'(StX0 + 1 + j));
+    if (j == 0) begin : g_first
+      assign x_prev = xs0;
+    end else begin : g_next
+      assign x_prev = xch_q[(j-1)*XAccW +: XAccW];
+    end
+    tva_setup_mul #(.AW(PhiW), .AS(0), .BW(XAccW), .BS(1)) u_xj_mul (
+      .a_i(phi_o[w*PhiW +: PhiW]), .b_i(x_prev), .p_o(xj_p));
+    tva_setup_quant #(.InW(XjPW), .InS(1), .Drop(PhiF + XAccF - XAccF), .OutW(XAccW), .OutS(1), .Sat(1))
+      u_xj_q (.in_i(xj_p), .out_o(xch_d[j*XAccW +: XAccW]));
+  end
+  always_ff @(posedge clk_i) xch_q <= xch_d;
+
+  // MzX_{j+1} = MzAccT(sum_i g_i X_{j+1,i}): at stage StX0 + 2 + j each wheel adds its exact
+  // product (F = GainF + XAccF = MzXSumF) to a running sum in MzXSumT (wheel 0 starts it, the
+  // sum of the four is exact in that type whatever the order); wheel Wheels-1's sum is rounded.
+  localparam int GxPW = GainW + XAccW;
+  for (genvar j = 0; j < Horizon; j++) begin : g_mzx
+    logic [WIdxW-1:0]   w;
+    logic [GxPW-1:0]    gx_p;
+    logic [MzXSumW-1:0] acc_d, acc_q;
+    logic [MzAccW-1:0]  mzx_d;
+    assign w = wheel_at(cyc_q, CntW'(StX0 + 2 + j));
+    tva_setup_mul #(.AW(GainW), .AS(1), .BW(XAccW), .BS(1)) u_gx_mul (
+      .a_i(gain_o[w*GainW +: GainW]), .b_i(xch_q[j*XAccW +: XAccW]), .p_o(gx_p));
+    assign acc_d = ((w == '0) ? '0 : acc_q) + MzXSumW'(signed'(gx_p));
+    tva_setup_quant #(.InW(MzXSumW), .InS(1), .Drop(MzXSumF - MzAccF), .OutW(MzAccW), .OutS(1), .Sat(1))
+      u_mzx_q (.in_i(acc_d), .out_o(mzx_d));
+    always_ff @(posedge clk_i) begin
+      acc_q <= acc_d;
+      if (writes(cyc_q, StX0 + 2 + j, Wheels - 1)) mzx_o[j*MzAccW +: MzAccW] <= mzx_d;
+    end
+  end
+
   // ---------------------------------------------------------------- per-wheel output registers
   for (genvar w = 0; w < Wheels; w++) begin : g_out
     logic fz_zero;
@@ -522,6 +638,21 @@ module tva_setup #(
       end
       if (writes(cyc_q, StPhiO, w)) phi_o[w*PhiW +: PhiW] <= phi_d;
       if (writes(cyc_q, StGamma, w)) gamma_o[w*GammaW +: GammaW] <= gamma_d;
+    end
+    for (genvar k = 0; k < Horizon - 1; k++) begin : g_gm
+      always_ff @(posedge clk_i) begin
+        if (writes(cyc_q, StGamma + 1 + k, w)) gm_o[(k*Wheels + w)*GmW +: GmW] <= gch_d[(k+1)*GmW +: GmW];
+      end
+    end
+    for (genvar m = 0; m < Horizon; m++) begin : g_mc
+      always_ff @(posedge clk_i) begin
+        if (writes(cyc_q, StM0 + m, w)) mc_o[(m*Wheels + w)*MCoefW +: MCoefW] <= mc_d[m*MCoefW +: MCoefW];
+      end
+    end
+    for (genvar j = 0; j < Horizon; j++) begin : g_xs
+      always_ff @(posedge clk_i) begin
+        if (writes(cyc_q, StX0 + 1 + j, w)) xs_o[(j*Wheels + w)*XAccW +: XAccW] <= xch_d[j*XAccW +: XAccW];
+      end
     end
   end
 endmodule

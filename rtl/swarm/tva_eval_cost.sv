@@ -1,30 +1,42 @@
-// tva_eval_cost.sv - cost() of hls/alloc/pso_mpc.hpp (eqs. (15)-(24)) as a pipeline of
-// Horizon + 2 register stages, one plan per clock, bit for bit.
+// tva_eval_cost.sv - cost() of hls/alloc/pso_mpc.hpp (eqs. (15)-(24), response form of the
+// prediction, hls/alloc/config.hpp) as a pipeline of five register stages, one plan per clock,
+// bit for bit.
 //
 // With H = Horizon and the plan u_0 .. u_{H-1} at u_i (u(j, i) at [(j*Wheels + i)*TorqueW +:
-// TorqueW]; sampled at edge k, cost_o valid after edge k + H + 1):
-//   stage 1      u^2 and du^2 of every step and wheel, their sums;  x_1 = Phi x_0 + Gamma u_0
-//   stage s      x_s = SlipT(Phi x_{s-1} + Gamma u_{s-1})                         (s = 2 .. H)
-//   stage s + 1  Mz_s = sum_i g_i x_s,i;  err_s = MzT(Mz_ref - Mz_s);  dead zone d_s   (s = 1 .. H)
-//   stage s + 2  err_s^2, sum_i d_s,i^2 into the running sums                      (s = 1 .. H)
-//   stage H + 1  terminal x_H^2 (front, rear)
-//   stage H + 2  err_H^2, d_H^2, the weight products and the adder tree into CostT
-// The sums of squares wrap modulo 2^W of their C++ types, as `+=` into those types does (they
-// never reach that range), so their order is free. Datapath registers only (no reset).
+// TorqueW]; sampled at edge k, cost_o valid after edge k + 4):
+//   stage 1  products G_{j-l,i} u_{l,i} (G_0 = Gamma) and M_{j-l,i} u_{l,i}, l <= j; u^2 and
+//            du^2 of every step and wheel and their sums
+//   stage 2  x(k+j+1)_i = X_{j+1,i} + sum_l G_{j-l,i} u_{l,i} and
+//            Mz(k+j+1) = MzX_{j+1} + sum_i sum_l M_{j-l,i} u_{l,i}, exact
+//   stage 3  dead zone d = SlipT(x - klim or x + klim); x(k+H) into XTermT; err = ErrT(Mz_ref - Mz)
+//   stage 4  err^2, d^2, x(k+H)^2 and their sums
+//   stage 5  the weight products and the adder tree into CostT
+// Sums. cost() adds the products one by one into XAccT and MzAccT (AC_SAT at every `+=`); here
+// x and Mz are the exact sums, a few bits wider, which gives the same cost for every model and
+// plan in the types' ranges: the products have the accumulators' LSB, so an addition can only
+// saturate, and once one saturates (|x| at 2^(XAccI-1), |Mz| at 2^(MzAccI-1)) the remaining
+// products (|G u|, |M u| <= 2) leave both the C++ value and the exact one beyond the ranges of
+// SlipT and XTermT (x -+ klim) and of ErrT (Mz_ref - Mz), whose AC_SAT then gives the same
+// value for both. rtl/gen/emit_swarm.cpp checks these bounds at compile time. So the sums are
+// adder trees without a clamp between the additions. The sums of squares wrap modulo 2^W of
+// their C++ types, as `+=` into those types does (they never reach that range), so their order
+// is free too. Datapath registers only (no reset).
 //
-// Multipliers per plan. In one 18x18 block each: u^2 12 (18 b x 18 b), Gamma u 12 (18 b unsigned
-// x 18 b signed). Wider (36x36 mode or two blocks): du^2 12 (19x19), Phi x 12 (18 b unsigned x
-// 21 b), g x 12 (18x21), d^2 12 (21x21), x_H^2 4 (21x21), err^2 3 (28x28). The six weights are
-// products by package constants (18 b x 40..60 b: shift-add or several blocks).
+// Multipliers per plan. In one 18x18 block each (60): G u 24 (18 b unsigned x 18 b signed; the
+// Stratix III blocks take the sign per operand), M u 24 (18x18 signed), u^2 12. Wider (31, 36x36
+// mode = four 18x18 blocks each): du^2 12 (19x19), d^2 12 (22x22), x(k+H)^2 4 (29x29), err^2 3
+// (30x30). The six weights are products by package constants (18 b x 40..62 b: shift-add or
+// several blocks).
 `default_nettype none
 
 module tva_eval_cost (
   input  logic                                                   clk_i,
-  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::PhiW-1:0]       phi_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::GammaW-1:0]     gamma_i,
-  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::GainW-1:0]      gain_i,
+  input  logic [(tva_cfg_pkg::Horizon-1)*tva_cfg_pkg::Wheels*tva_cfg_pkg::GmW-1:0] gm_i,
+  input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::Wheels*tva_cfg_pkg::MCoefW-1:0]  mc_i,
+  input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::Wheels*tva_cfg_pkg::XAccW-1:0]   xs_i,
+  input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::MzAccW-1:0]    mzx_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::KlimW-1:0]      klim_i,
-  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::SlipW-1:0]      x0_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0]    tprev_i,
   input  logic [tva_cfg_pkg::MzW-1:0]                            mzr_i,
   input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] u_i,
@@ -33,50 +45,64 @@ module tva_eval_cost (
   localparam int H = tva_cfg_pkg::Horizon;
   localparam int Wheels = tva_cfg_pkg::Wheels;
   localparam int TorqueW = tva_cfg_pkg::TorqueW, TorqueF = tva_cfg_pkg::TorqueF;
-  localparam int PhiW = tva_cfg_pkg::PhiW, PhiF = tva_cfg_pkg::PhiF;
   localparam int GammaW = tva_cfg_pkg::GammaW, GammaF = tva_cfg_pkg::GammaF;
-  localparam int GainW = tva_cfg_pkg::GainW, GainF = tva_cfg_pkg::GainF;
+  localparam int GmW = tva_cfg_pkg::GmW;
+  localparam int MCoefW = tva_cfg_pkg::MCoefW, MCoefF = tva_cfg_pkg::MCoefF;
+  localparam int XAccW = tva_cfg_pkg::XAccW, XAccF = tva_cfg_pkg::XAccF;
+  localparam int XAccI = tva_cfg_pkg::XAccI;
+  localparam int MzAccW = tva_cfg_pkg::MzAccW, MzAccF = tva_cfg_pkg::MzAccF;
+  localparam int MzAccI = tva_cfg_pkg::MzAccI;
   localparam int KlimW = tva_cfg_pkg::KlimW, KlimF = tva_cfg_pkg::KlimF;
+  localparam int KlimI = tva_cfg_pkg::KlimI;
   localparam int SlipW = tva_cfg_pkg::SlipW, SlipF = tva_cfg_pkg::SlipF;
-  localparam int MzW = tva_cfg_pkg::MzW, MzF = tva_cfg_pkg::MzF;
-  localparam int MzSumW = tva_cfg_pkg::MzSumW, MzSumF = tva_cfg_pkg::MzSumF;
+  localparam int MzF = tva_cfg_pkg::MzF, MzI = tva_cfg_pkg::MzI;
+  localparam int ErrW = tva_cfg_pkg::ErrW, ErrF = tva_cfg_pkg::ErrF;
+  localparam int XTermW = tva_cfg_pkg::XTermW, XTermF = tva_cfg_pkg::XTermF;
   localparam int CostW = tva_cfg_pkg::CostW, CostF = tva_cfg_pkg::CostF;
   localparam int SumU2W = tva_cfg_pkg::SumU2W, SumDu2W = tva_cfg_pkg::SumDu2W;
   localparam int SumSlip2W = tva_cfg_pkg::SumSlip2W, SumErr2W = tva_cfg_pkg::SumErr2W;
-  localparam int UW = Wheels * TorqueW;  // one step of the plan
-  localparam int XW = Wheels * SlipW;    // one slip state vector
+  // Products of step j's terms l = 0 .. j at the triangular index Tri(j) + l, Tri(j) = j (j + 1) / 2.
+  localparam int NTri = H * (H + 1) / 2;
 
-  // The sums are exact (fraction bits = twice the operand's), which makes them order-free.
-  if (tva_cfg_pkg::SumU2F != 2 * TorqueF || tva_cfg_pkg::SumDu2F != 2 * TorqueF
-      || tva_cfg_pkg::SumSlip2F != 2 * SlipF || tva_cfg_pkg::SumErr2F != 2 * MzF
-      || MzSumF != GainF + SlipF) begin : g_bad_sums
-    $error("tva_eval_cost: the sums of squares and sum g x must be exact");
-  end
-  if (H < 2) begin : g_bad_h
-    $error("tva_eval_cost: written for a horizon of at least 2 steps");
-  end
-
-  // ---- widths by the ac_fixed result rules (a * b: W1 + W2 bits, F1 + F2 fraction bits;
-  //      a +- b: one integer bit more than the wider). An unsigned factor is zero-extended by one
-  //      bit to enter a signed product.
-  localparam int DuW = TorqueW + 1;                                      // u - prev
-  localparam int PxW = PhiW + 1 + SlipW, PxF = PhiF + SlipF;             // Phi x
-  localparam int GuW = GammaW + 1 + TorqueW, GuF = GammaF + TorqueF;     // Gamma u
-  localparam int XsF = (PxF > GuF) ? PxF : GuF;
-  localparam int XsI = ((PxW - PxF > GuW - GuF) ? PxW - PxF : GuW - GuF) + 1;
-  localparam int XsW = XsI + XsF;                                        // Phi x + Gamma u
-  localparam int GxW = GainW + SlipW;                                    // g x
-  localparam int EF = (MzF > MzSumF) ? MzF : MzSumF;                     // Mz_ref - Mz
-  localparam int EI = ((MzW - MzF > MzSumW - MzSumF) ? MzW - MzF : MzSumW - MzSumF) + 1;
-  localparam int EW = EI + EF;
-  localparam int DzF = (SlipF > KlimF) ? SlipF : KlimF;                  // x -+ klim
-  localparam int DzI = ((SlipW - SlipF > KlimW - KlimF + 1) ? SlipW - SlipF : KlimW - KlimF + 1) + 1;
+  // ---- widths by the ac_fixed result rules (a * b: W1 + W2 bits, F1 + F2 fraction bits, signed
+  //      if either is; a +- b: one integer bit more than the wider, max(F1, F2) fraction bits, an
+  //      unsigned operand of a signed sum counting one integer bit more). An unsigned factor is
+  //      zero-extended by one bit to enter a signed product (the value fits W1 + W2 bits).
+  localparam int DuW = TorqueW + 1;                 // u - prev
+  localparam int GuW = GammaW + TorqueW;            // G u, fraction bits GammaF + TorqueF
+  localparam int MuW = MCoefW + TorqueW;            // M u, fraction bits MCoefF + TorqueF
+  // Exact sums of n terms of at most W bits (the sum of n + 1 values needs $clog2(n + 1) more).
+  localparam int XSumW = XAccW + $clog2(H + 1), XSumI = XAccI + $clog2(H + 1);      // x, F = XAccF
+  localparam int MzSumW = MzAccW + $clog2(H*Wheels + 1);                            // Mz, F = MzAccF
+  localparam int MzSumI = MzAccI + $clog2(H*Wheels + 1);
+  localparam int DzF = (XAccF > KlimF) ? XAccF : KlimF;                  // x -+ klim
+  localparam int DzI = ((XSumI > KlimI + 1) ? XSumI : KlimI + 1) + 1;
   localparam int DzW = DzI + DzF;
-  localparam int TermW = 2 * SlipW + 1, TermF = 2 * SlipF;               // x_a^2 + x_b^2
+  localparam int EF = (MzF > MzAccF) ? MzF : MzAccF;                     // Mz_ref - Mz
+  localparam int EI = ((MzI > MzSumI) ? MzI : MzSumI) + 1;
+  localparam int EW = EI + EF;
+  localparam int TermW = 2 * XTermW + 1, TermF = 2 * XTermF;             // x_a^2 + x_b^2
 
-  // ================================================================ stage 1: squares of u, du
-  logic [SumU2W-1:0] su2_d;
-  logic [SumDu2W-1:0] sdu2_d;
+  // Exact sums: the accumulators have the products' LSB (config.hpp state_frac_bits and
+  // mz_frac_bits), so x += G u and Mz += M u never round; G_m shares Gamma's type; the sums of
+  // squares have twice their operand's fraction bits.
+  if (GuW > XAccW || MuW > MzAccW || GammaF + TorqueF != XAccF || MCoefF + TorqueF != MzAccF
+      || GmW != GammaW || tva_cfg_pkg::GmF != GammaF || tva_cfg_pkg::GmS != tva_cfg_pkg::GammaS
+      || tva_cfg_pkg::GammaS != 0 || tva_cfg_pkg::MCoefS != 1) begin : g_bad_acc
+    $error("tva_eval_cost: x and Mz must be exact sums of G u and M u");
+  end
+  if (tva_cfg_pkg::SumU2F != 2 * TorqueF || tva_cfg_pkg::SumDu2F != 2 * TorqueF
+      || tva_cfg_pkg::SumSlip2F != 2 * SlipF || tva_cfg_pkg::SumErr2F != 2 * ErrF) begin : g_bad_sums
+    $error("tva_eval_cost: the sums of squares must be exact");
+  end
+  if (H < 2 || Wheels != 4) begin : g_bad_shape
+    $error("tva_eval_cost: written for a horizon of at least 2 steps and the wheels FL FR RL RR");
+  end
+
+  // ================================================================ stage 1
+  // ---- squares of u and du, their sums (carried to stage 5: registered at stages 1 .. 4)
+  logic [SumU2W-1:0] su2_d, su2_q;
+  logic [SumDu2W-1:0] sdu2_d, sdu2_q;
   always_comb begin
     su2_d = '0;
     sdu2_d = '0;
@@ -84,142 +110,161 @@ module tva_eval_cost (
       for (int i = 0; i < Wheels; i++) begin
         logic signed [TorqueW-1:0] uk, pv;
         logic signed [DuW-1:0] du;
+        logic signed [2*TorqueW-1:0] uu;
+        logic signed [2*DuW-1:0] dd;
         uk = $signed(u_i[(j*Wheels + i)*TorqueW +: TorqueW]);
         pv = (j == 0) ? $signed(tprev_i[i*TorqueW +: TorqueW])
                       : $signed(u_i[((j-1)*Wheels + i)*TorqueW +: TorqueW]);
         du = DuW'(uk) - DuW'(pv);
-        su2_d = su2_d + SumU2W'(uk * uk);
-        sdu2_d = sdu2_d + SumDu2W'(du * du);
+        uu = uk * uk;
+        dd = du * du;
+        su2_d = su2_d + SumU2W'(uu);
+        sdu2_d = sdu2_d + SumDu2W'(dd);
       end
     end
   end
-  // carried to stage H + 2 (registered at stages 1 .. H + 1)
-  logic [SumU2W-1:0] su2_q;
-  logic [SumDu2W-1:0] sdu2_q;
-  tva_eval_delay #(.W(SumU2W), .N(H + 1)) u_dly_su2 (.clk_i, .d_i(su2_d), .q_o(su2_q));
-  tva_eval_delay #(.W(SumDu2W), .N(H + 1)) u_dly_sdu2 (.clk_i, .d_i(sdu2_d), .q_o(sdu2_q));
+  tva_eval_delay #(.W(SumU2W), .N(4)) u_dly_su2 (.clk_i, .d_i(su2_d), .q_o(su2_q));
+  tva_eval_delay #(.W(SumDu2W), .N(4)) u_dly_sdu2 (.clk_i, .d_i(sdu2_d), .q_o(sdu2_q));
 
-  // ================================================================ slip states x_1 .. x_H
-  // x_q[(s-1)*XW +: XW] = x_s, registered at stage s; u_s reaches stage s + 1 through s registers.
-  logic [H*XW-1:0] x_q;
-  for (genvar s = 1; s <= H; s++) begin : g_step
-    logic [XW-1:0] x_prev, x_d;
-    logic [UW-1:0] u_s;  // u_{s-1} in stage s
-    if (s == 1) begin : g_first
-      assign x_prev = x0_i;
-      assign u_s = u_i[0 +: UW];
-    end else begin : g_later
-      assign x_prev = x_q[(s-2)*XW +: XW];
-      tva_eval_delay #(.W(UW), .N(s - 1)) u_dly_u (.clk_i, .d_i(u_i[(s-1)*UW +: UW]), .q_o(u_s));
+  // ---- products of the response form: gu at [((Tri(j) + l)*Wheels + i)*GuW] = G_{j-l,i} u_{l,i},
+  //      mu at [((Tri(j) + l)*Wheels + i)*MuW] = M_{j-l,i} u_{l,i}
+  logic [NTri*Wheels*GuW-1:0] gu_d, gu_q;
+  logic [NTri*Wheels*MuW-1:0] mu_d, mu_q;
+  for (genvar j = 0; j < H; j++) begin : g_prod
+    localparam int Tri = j * (j + 1) / 2;
+    for (genvar l = 0; l <= j; l++) begin : g_lag
+      localparam int Lag = j - l;
+      for (genvar i = 0; i < Wheels; i++) begin : g_wheel
+        logic [GammaW-1:0] g;
+        logic signed [TorqueW-1:0] u;
+        logic signed [GuW-1:0] pg;
+        logic signed [MuW-1:0] pm;
+        if (Lag == 0) begin : g_gamma
+          assign g = gamma_i[i*GammaW +: GammaW];
+        end else begin : g_gm
+          assign g = gm_i[((Lag-1)*Wheels + i)*GmW +: GmW];
+        end
+        assign u = $signed(u_i[(l*Wheels + i)*TorqueW +: TorqueW]);
+        assign pg = $signed({1'b0, g}) * u;
+        assign pm = $signed(mc_i[(Lag*Wheels + i)*MCoefW +: MCoefW]) * u;
+        assign gu_d[((Tri + l)*Wheels + i)*GuW +: GuW] = pg;
+        assign mu_d[((Tri + l)*Wheels + i)*MuW +: MuW] = pm;
+      end
     end
-    for (genvar i = 0; i < Wheels; i++) begin : g_wheel
-      logic signed [PxW-1:0] px;
-      logic signed [GuW-1:0] gu;
-      logic signed [XsW-1:0] xs;
-      assign px = $signed({1'b0, phi_i[i*PhiW +: PhiW]}) * $signed(x_prev[i*SlipW +: SlipW]);
-      assign gu = $signed({1'b0, gamma_i[i*GammaW +: GammaW]}) * $signed(u_s[i*TorqueW +: TorqueW]);
-      assign xs = (XsW'(px) <<< (XsF - PxF)) + (XsW'(gu) <<< (XsF - GuF));
-      tva_eval_quant #(.InW(XsW), .InF(XsF), .InS(1'b1), .OutW(SlipW), .OutF(SlipF), .OutS(1'b1),
-                       .Round(1), .Sat(1'b1)) u_q_x (.a_i(xs), .y_o(x_d[i*SlipW +: SlipW]));
-    end
-    always_ff @(posedge clk_i) x_q[(s-1)*XW +: XW] <= x_d;
+  end
+  always_ff @(posedge clk_i) begin
+    gu_q <= gu_d;
+    mu_q <= mu_d;
   end
 
-  // ================================================================ Mz, err and dead zone of x_s
-  // computed in stage s + 1 from x_s; err_q / dz_q slot s-1 registered at stage s + 1
-  logic [H*MzW-1:0] err_q;
-  logic [H*XW-1:0] dz_q;
-  for (genvar s = 1; s <= H; s++) begin : g_track
-    logic [XW-1:0] xs;
-    logic signed [MzSumW-1:0] mz;
-    logic signed [EW-1:0] e_full;
-    logic [MzW-1:0] err_d;
-    logic [XW-1:0] dz_d;
-    assign xs = x_q[(s-1)*XW +: XW];
+  // ================================================================ stage 2: x and Mz, exact
+  // x_q: x(k+j+1)_i at [(j*Wheels + i)*XSumW]; mz_q: Mz(k+j+1) at [j*MzSumW]
+  logic [H*Wheels*XSumW-1:0] x_d, x_q;
+  logic [H*MzSumW-1:0] mz_d, mz_q;
+  for (genvar j = 0; j < H; j++) begin : g_sum
+    localparam int Tri = j * (j + 1) / 2;
+    for (genvar i = 0; i < Wheels; i++) begin : g_x
+      always_comb begin
+        logic signed [XSumW-1:0] acc;
+        acc = XSumW'($signed(xs_i[(j*Wheels + i)*XAccW +: XAccW]));
+        for (int l = 0; l <= j; l++) acc = acc + XSumW'($signed(gu_q[((Tri + l)*Wheels + i)*GuW +: GuW]));
+        x_d[(j*Wheels + i)*XSumW +: XSumW] = acc;
+      end
+    end
     always_comb begin
-      mz = '0;
+      logic signed [MzSumW-1:0] acc;
+      acc = MzSumW'($signed(mzx_i[j*MzAccW +: MzAccW]));
       for (int i = 0; i < Wheels; i++) begin
-        logic signed [GxW-1:0] gx;
-        gx = $signed(gain_i[i*GainW +: GainW]) * $signed(xs[i*SlipW +: SlipW]);
-        mz = mz + MzSumW'(gx);
+        for (int l = 0; l <= j; l++) acc = acc + MzSumW'($signed(mu_q[((Tri + l)*Wheels + i)*MuW +: MuW]));
       end
+      mz_d[j*MzSumW +: MzSumW] = acc;
     end
-    assign e_full = (EW'($signed(mzr_i)) <<< (EF - MzF)) - (EW'(mz) <<< (EF - MzSumF));
-    tva_eval_quant #(.InW(EW), .InF(EF), .InS(1'b1), .OutW(MzW), .OutF(MzF), .OutS(1'b1),
-                     .Round(1), .Sat(1'b1)) u_q_err (.a_i(e_full), .y_o(err_d));
+  end
+  always_ff @(posedge clk_i) begin
+    x_q <= x_d;
+    mz_q <= mz_d;
+  end
+
+  // ================================================================ stage 3
+  // dz_q: d of step j wheel i at [(j*Wheels + i)*SlipW]; x3_q: x(k+H) of wheel i as XTermT at
+  // [i*XTermW]; err_q: ErrT(Mz_ref - Mz(k+j+1)) at [j*ErrW]
+  logic [H*Wheels*SlipW-1:0] dz_d, dz_q;
+  logic [Wheels*XTermW-1:0] x3_d, x3_q;
+  logic [H*ErrW-1:0] err_d, err_q;
+  for (genvar j = 0; j < H; j++) begin : g_step
+    // dead zone of eq. (18): d = x - klim if that is > 0, x + klim if that is < 0, else 0
     for (genvar i = 0; i < Wheels; i++) begin : g_dz
       logic signed [DzW-1:0] xa, ka, up, lo, sel;
       logic [SlipW-1:0] dq;
-      assign xa = DzW'($signed(xs[i*SlipW +: SlipW])) <<< (DzF - SlipF);
+      assign xa = DzW'($signed(x_q[(j*Wheels + i)*XSumW +: XSumW])) <<< (DzF - XAccF);
       assign ka = $signed(DzW'(klim_i[i*KlimW +: KlimW])) <<< (DzF - KlimF);
       assign up = xa - ka;
       assign lo = xa + ka;
       assign sel = (lo < 0) ? lo : up;
       tva_eval_quant #(.InW(DzW), .InF(DzF), .InS(1'b1), .OutW(SlipW), .OutF(SlipF), .OutS(1'b1),
                        .Round(1), .Sat(1'b1)) u_q_d (.a_i(sel), .y_o(dq));
-      assign dz_d[i*SlipW +: SlipW] = ((lo < 0) || (up > 0)) ? dq : '0;
+      assign dz_d[(j*Wheels + i)*SlipW +: SlipW] = ((lo < 0) || (up > 0)) ? dq : '0;
     end
-    always_ff @(posedge clk_i) begin
-      err_q[(s-1)*MzW +: MzW] <= err_d;
-      dz_q[(s-1)*XW +: XW] <= dz_d;
-    end
+    logic signed [EW-1:0] e_full;
+    assign e_full = (EW'($signed(mzr_i)) <<< (EF - MzF))
+                  - (EW'($signed(mz_q[j*MzSumW +: MzSumW])) <<< (EF - MzAccF));
+    tva_eval_quant #(.InW(EW), .InF(EF), .InS(1'b1), .OutW(ErrW), .OutF(ErrF), .OutS(1'b1),
+                     .Round(1), .Sat(1'b1)) u_q_err (.a_i(e_full), .y_o(err_d[j*ErrW +: ErrW]));
+  end
+  for (genvar i = 0; i < Wheels; i++) begin : g_x3
+    tva_eval_quant #(.InW(XSumW), .InF(XAccF), .InS(1'b1), .OutW(XTermW), .OutF(XTermF), .OutS(1'b1),
+                     .Round(1), .Sat(1'b1))
+      u_q_x3 (.a_i(x_q[((H-1)*Wheels + i)*XSumW +: XSumW]), .y_o(x3_d[i*XTermW +: XTermW]));
+  end
+  always_ff @(posedge clk_i) begin
+    dz_q <= dz_d;
+    x3_q <= x3_d;
+    err_q <= err_d;
   end
 
-  // ================================================================ squares of err_s and d_s
-  logic [H*SumErr2W-1:0] e2;   // err_s^2 in stage s + 2
-  logic [H*SumSlip2W-1:0] d2;  // sum_i d_s,i^2 in stage s + 2
-  for (genvar s = 1; s <= H; s++) begin : g_sq
-    logic signed [MzW-1:0] e;
-    assign e = $signed(err_q[(s-1)*MzW +: MzW]);
-    assign e2[(s-1)*SumErr2W +: SumErr2W] = SumErr2W'(e * e);
-    always_comb begin
-      d2[(s-1)*SumSlip2W +: SumSlip2W] = '0;
+  // ================================================================ stage 4
+  // the sums of err^2 and d^2; x(k+H)^2 front and rear
+  logic [SumErr2W-1:0] se2_d, se2_q;
+  logic [SumSlip2W-1:0] sd2_d, sd2_q;
+  always_comb begin
+    se2_d = '0;
+    sd2_d = '0;
+    for (int j = 0; j < H; j++) begin
+      logic signed [ErrW-1:0] e;
+      logic signed [2*ErrW-1:0] ee;
+      e = $signed(err_q[j*ErrW +: ErrW]);
+      ee = e * e;
+      se2_d = se2_d + SumErr2W'(ee);
       for (int i = 0; i < Wheels; i++) begin
         logic signed [SlipW-1:0] d;
-        d = $signed(dz_q[(s-1)*XW + i*SlipW +: SlipW]);
-        d2[(s-1)*SumSlip2W +: SumSlip2W] = d2[(s-1)*SumSlip2W +: SumSlip2W] + SumSlip2W'(d * d);
+        logic signed [2*SlipW-1:0] d2;
+        d = $signed(dz_q[(j*Wheels + i)*SlipW +: SlipW]);
+        d2 = d * d;
+        sd2_d = sd2_d + SumSlip2W'(d2);
       end
     end
   end
-  // running sums: acc slot k-3 = sum over s <= k - 2, registered at stage k (k = 3 .. H + 1)
-  logic [(H-1)*SumErr2W-1:0] se2_acc_q;
-  logic [(H-1)*SumSlip2W-1:0] sd2_acc_q;
-  for (genvar k = 3; k <= H + 1; k++) begin : g_acc
-    if (k == 3) begin : g_first
-      always_ff @(posedge clk_i) begin
-        se2_acc_q[0 +: SumErr2W] <= e2[0 +: SumErr2W];
-        sd2_acc_q[0 +: SumSlip2W] <= d2[0 +: SumSlip2W];
-      end
-    end else begin : g_later
-      always_ff @(posedge clk_i) begin
-        se2_acc_q[(k-3)*SumErr2W +: SumErr2W] <=
-            se2_acc_q[(k-4)*SumErr2W +: SumErr2W] + e2[(k-3)*SumErr2W +: SumErr2W];
-        sd2_acc_q[(k-3)*SumSlip2W +: SumSlip2W] <=
-            sd2_acc_q[(k-4)*SumSlip2W +: SumSlip2W] + d2[(k-3)*SumSlip2W +: SumSlip2W];
-      end
-    end
-  end
-
-  // ================================================================ terminal cost (stage H + 1)
+  logic signed [XTermW-1:0] xh_fl, xh_fr, xh_rl, xh_rr;
+  logic signed [2*XTermW-1:0] sq_fl, sq_fr, sq_rl, sq_rr;
   logic signed [TermW-1:0] tf_d, tr_d, tf_q, tr_q;
-  logic signed [SlipW-1:0] xh_fl, xh_fr, xh_rl, xh_rr;
-  assign xh_fl = $signed(x_q[(H-1)*XW + 0*SlipW +: SlipW]);
-  assign xh_fr = $signed(x_q[(H-1)*XW + 1*SlipW +: SlipW]);
-  assign xh_rl = $signed(x_q[(H-1)*XW + 2*SlipW +: SlipW]);
-  assign xh_rr = $signed(x_q[(H-1)*XW + 3*SlipW +: SlipW]);
-  assign tf_d = TermW'(xh_fl * xh_fl) + TermW'(xh_fr * xh_fr);
-  assign tr_d = TermW'(xh_rl * xh_rl) + TermW'(xh_rr * xh_rr);
+  assign xh_fl = $signed(x3_q[0*XTermW +: XTermW]);
+  assign xh_fr = $signed(x3_q[1*XTermW +: XTermW]);
+  assign xh_rl = $signed(x3_q[2*XTermW +: XTermW]);
+  assign xh_rr = $signed(x3_q[3*XTermW +: XTermW]);
+  assign sq_fl = xh_fl * xh_fl;
+  assign sq_fr = xh_fr * xh_fr;
+  assign sq_rl = xh_rl * xh_rl;
+  assign sq_rr = xh_rr * xh_rr;
+  assign tf_d = TermW'(sq_fl) + TermW'(sq_fr);
+  assign tr_d = TermW'(sq_rl) + TermW'(sq_rr);
   always_ff @(posedge clk_i) begin
+    se2_q <= se2_d;
+    sd2_q <= sd2_d;
     tf_q <= tf_d;
     tr_q <= tr_d;
   end
 
-  // ================================================================ stage H + 2: weights, tree
-  logic [SumErr2W-1:0] se2;
-  logic [SumSlip2W-1:0] sd2;
-  assign se2 = se2_acc_q[(H-2)*SumErr2W +: SumErr2W] + e2[(H-1)*SumErr2W +: SumErr2W];
-  assign sd2 = sd2_acc_q[(H-2)*SumSlip2W +: SumSlip2W] + d2[(H-1)*SumSlip2W +: SumSlip2W];
-
+  // ================================================================ stage 5: weights, tree
   localparam int JtW = tva_cfg_pkg::WTrackW + SumErr2W, JtF = tva_cfg_pkg::WTrackF + tva_cfg_pkg::SumErr2F;
   localparam int JeW = tva_cfg_pkg::WEnergyW + SumU2W, JeF = tva_cfg_pkg::WEnergyF + tva_cfg_pkg::SumU2F;
   localparam int JrW = tva_cfg_pkg::WRateW + SumDu2W, JrF = tva_cfg_pkg::WRateF + tva_cfg_pkg::SumDu2F;
@@ -232,10 +277,10 @@ module tva_eval_cost (
   logic [JsW-1:0] js_full;
   logic signed [JfW-1:0] jf_full;
   logic signed [JbW-1:0] jb_full;
-  assign jt_full = tva_cfg_pkg::WTrackRaw * se2;
+  assign jt_full = tva_cfg_pkg::WTrackRaw * se2_q;
   assign je_full = tva_cfg_pkg::WEnergyRaw * su2_q;
   assign jr_full = tva_cfg_pkg::WRateRaw * sdu2_q;
-  assign js_full = tva_cfg_pkg::WSlipRaw * sd2;
+  assign js_full = tva_cfg_pkg::WSlipRaw * sd2_q;
   assign jf_full = $signed({1'b0, tva_cfg_pkg::WTermFRaw}) * tf_q;
   assign jb_full = $signed({1'b0, tva_cfg_pkg::WTermRRaw}) * tr_q;
 

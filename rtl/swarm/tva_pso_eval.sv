@@ -9,12 +9,16 @@
 //   stages 1-2   tva_eval_move x Dims: c r, w v, differences | v' and x' (or the initial x, v = 0)
 //   stage 3      tva_eval_c2t x Horizon: coordinates -> torques, box clamp
 //   stages 4..   tva_eval_repair_pass x Horizon, one stage per pass (RepairPasses)
-//   next H + 2   tva_eval_cost (Horizon + 2 stages); beside it tva_eval_t2c writes the repaired
-//                position back (x_o), delayed to line up with cost_o
+//   next 5       tva_eval_cost (products, x and Mz sums, dead zone, squares, weights and tree);
+//                beside it tva_eval_t2c writes the repaired position back (x_o), delayed to line
+//                up with cost_o
 // Modes (in_mode_i): tva_cfg_pkg::EvalModeMove (x_i, v_i, xb_i = personal best, xg_i = global
 // best, words_i lane d at [EvalWordW d +: EvalWordW]), EvalModeInitRandom (x = lo + R (word >> 16),
 // v = 0; only the words are read), EvalModeInitGiven (x = x_i as given, e.g. a warm start, v = 0).
-// The model inputs (phi_i .. mzr_i) must be stable while particles are in flight (one solve).
+// The model inputs (gamma_i .. mzr_i, FxModelT of hls/alloc/pso_mpc.hpp; flat, wheel fastest:
+// gm_i element (k, i) = G_{k+1} at [(k*Wheels + i)*GmW], mc_i (m, i) = M_m at
+// [(m*Wheels + i)*MCoefW], xs_i (j, i) = X_{j+1} at [(j*Wheels + i)*XAccW], mzx_i j = MzX_{j+1} at
+// [j*MzAccW]) must be stable while particles are in flight (one solve).
 // Reset: only the valid bits; datapath registers hold don't-care values while out_valid_o = 0.
 `default_nettype none
 
@@ -22,11 +26,12 @@ module tva_pso_eval (
   input  logic                                                clk_i,
   input  logic                                                rst_ni,
   // per-solve model (from the set-up), stable for the whole solve
-  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::PhiW-1:0]    phi_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::GammaW-1:0]  gamma_i,
-  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::GainW-1:0]   gain_i,
+  input  logic [(tva_cfg_pkg::Horizon-1)*tva_cfg_pkg::Wheels*tva_cfg_pkg::GmW-1:0] gm_i,
+  input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::Wheels*tva_cfg_pkg::MCoefW-1:0]  mc_i,
+  input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::Wheels*tva_cfg_pkg::XAccW-1:0]   xs_i,
+  input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::MzAccW-1:0] mzx_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::KlimW-1:0]   klim_i,
-  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::SlipW-1:0]   x0_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] tprev_i,
   input  logic [tva_cfg_pkg::TotalW-1:0]                      ttc_i,
   input  logic [tva_cfg_pkg::MzW-1:0]                         mzr_i,
@@ -62,7 +67,7 @@ module tva_pso_eval (
   // Register stages of the parts (their structure) and the total the cycle model asks for.
   localparam int MoveStages = 2;      // tva_eval_move
   localparam int C2tStages = 1;       // the register after tva_eval_c2t
-  localparam int CostStages = H + 2;  // tva_eval_cost
+  localparam int CostStages = 5;      // tva_eval_cost
   localparam int Stages = MoveStages + C2tStages + Passes + CostStages;
   if (Stages != tva_cfg_pkg::EvalLatency - 1) begin : g_bad_latency
     $error("tva_pso_eval: the stages must add up to EvalLatency - 1");
@@ -134,7 +139,7 @@ module tva_pso_eval (
   // ---------------------------------------------------------------- cost, write-back, plan out
   tva_eval_cost u_cost (
     .clk_i,
-    .phi_i, .gamma_i, .gain_i, .klim_i, .x0_i, .tprev_i, .mzr_i,
+    .gamma_i, .gm_i, .mc_i, .xs_i, .mzx_i, .klim_i, .tprev_i, .mzr_i,
     .u_i    (plan_rep),
     .cost_o (cost_o)
   );

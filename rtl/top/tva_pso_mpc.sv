@@ -61,11 +61,16 @@ module tva_pso_mpc (
   assign busy_o = busy_q;
 
   // ---- set-up: model registers, held until the next request
-  logic [W*tva_cfg_pkg::PhiW-1:0]    phi;
+  logic [W*tva_cfg_pkg::PhiW-1:0]    phi_unused;
   logic [W*tva_cfg_pkg::GammaW-1:0]  gamma;
-  logic [W*tva_cfg_pkg::GainW-1:0]   gain;
+  logic [W*tva_cfg_pkg::GainW-1:0]   gain_unused;
   logic [W*tva_cfg_pkg::KlimW-1:0]   klim;
-  logic [W*tva_cfg_pkg::SlipW-1:0]   x0;
+  logic [W*tva_cfg_pkg::KappaW-1:0]  x0_unused;
+  // response form of the prediction (hls/alloc/config.hpp): G_1..G_2, M_0..M_2, X_1..X_3, MzX
+  logic [(tva_cfg_pkg::Horizon-1)*W*tva_cfg_pkg::GmW-1:0] gm;
+  logic [tva_cfg_pkg::Horizon*W*tva_cfg_pkg::MCoefW-1:0]  mc;
+  logic [tva_cfg_pkg::Horizon*W*tva_cfg_pkg::XAccW-1:0]   xs;
+  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::MzAccW-1:0]    mzx;
   logic [W*tva_cfg_pkg::CkW-1:0]     ck_unused;
   logic [W*tva_cfg_pkg::TorqueW-1:0] tprev_c;
   logic [tva_cfg_pkg::TotalW-1:0]    ttc;
@@ -78,18 +83,22 @@ module tva_pso_mpc (
     .start_i  (take),
     .kappa_i, .fz_i, .mu_i, .v_i, .mzref_i, .tt_i, .tprev_i,
     .done_o   (setup_done),
-    .phi_o    (phi),
+    .phi_o    (phi_unused),
     .gamma_o  (gamma),
-    .gain_o   (gain),
+    .gain_o   (gain_unused),
     .klim_o   (klim),
-    .x0_o     (x0),
+    .x0_o     (x0_unused),
     .ck_o     (ck_unused),
     .tprev_o  (tprev_c),
     .ttc_o    (ttc),
     .mzr_o    (mzr),
     .inv_v_o  (inv_v_unused),
     .status_o (status_o),
-    .sca_o    (sca)
+    .sca_o    (sca),
+    .gm_o     (gm),
+    .mc_o     (mc),
+    .xs_o     (xs),
+    .mzx_o    (mzx)
   );
 
   // ---- random lanes
@@ -107,11 +116,12 @@ module tva_pso_mpc (
     .clk_i, .rst_ni,
     .clear_i,
     .start_i      (setup_done),
-    .phi_i        (phi),
     .gamma_i      (gamma),
-    .gain_i       (gain),
+    .gm_i         (gm),
+    .mc_i         (mc),
+    .xs_i         (xs),
+    .mzx_i        (mzx),
     .klim_i       (klim),
-    .x0_i         (x0),
     .tprev_i      (tprev_c),
     .ttc_i        (ttc),
     .mzr_i        (mzr),
@@ -125,9 +135,10 @@ module tva_pso_mpc (
   );
   assign resp_valid_o = swarm_done;
 
-  // Set-up outputs the swarm does not read (the C++ model keeps them for its own checks).
+  // Set-up outputs the swarm does not read (intermediate model values, kept as outputs for the
+  // set-up's own bench): named sinks.
   logic unused_ok;
-  assign unused_ok = ^{ck_unused, inv_v_unused, swarm_busy};
+  assign unused_ok = ^{ck_unused, inv_v_unused, phi_unused, gain_unused, x0_unused, swarm_busy};
 endmodule
 
 `default_nettype wire

@@ -7,11 +7,15 @@
 #include <iostream>
 
 #include "alloc/csim_quality.hpp"
+#include "alloc/cycle_model.hpp"
 #include "alloc/quality.hpp"
 #include "alloc/request_io.hpp"
 #include "common_opts.hpp"
 #include "report.hpp"
 #include "trace_io.hpp"
+#ifdef TVA_HAVE_RTL
+#include "rtl/rtl_allocator.hpp"
+#endif
 
 #ifndef TVA_DEFAULT_REPORT_DIR
 #define TVA_DEFAULT_REPORT_DIR "report"
@@ -39,7 +43,9 @@ int run(int argc, char** argv) {
   cli::Parser p("tva_report",
                 "Runs both scenarios of the paper (dlc_mu0.8_80kmh, dlc_mu0.3_60kmh) with the\n"
                 "allocators none, sca, mpc_golden, mpc_csim (the fixed-point C simulation) and\n"
-                "mpc_exact (unless --no-exact), evaluates the PSO against the exact optimum on the\n"
+                "mpc_exact (unless --no-exact), and the Verilated RTL top in the loop (mpc_rtl_core,\n"
+                "compared with mpc_csim step by step; unless --no-rtl), evaluates the PSO against\n"
+                "the exact optimum on the\n"
                 "recorded mpc_golden requests and the fixed-point allocator against the golden\n"
                 "PSO on the requests of every run, and\n"
                 "writes report.json, report.md, trace_<scenario>_<allocator>.csv and\n"
@@ -47,6 +53,7 @@ int run(int argc, char** argv) {
   p.flag("help", "this text");
   p.option("out", "DIR", std::string("output directory (default ") + TVA_DEFAULT_REPORT_DIR + ")");
   p.flag("no-exact", "leave out the mpc_exact runs");
+  p.flag("no-rtl", "leave out the RTL-in-the-loop runs (mpc_rtl_core, the \"rtl\" section)");
   p.option("quality-instances", "N",
            "requests for the allocator-quality section: a block of N/2 from each scenario's "
            "mpc_golden run (default: all of them, 3000)");
@@ -72,8 +79,14 @@ int run(int argc, char** argv) {
   std::vector<std::vector<AllocRequest>> every_run;  // requests of every run, for fixed_point
   std::vector<std::vector<TraceRow>> golden_traces;
   std::vector<double> dlc_entry;
+  Json rtl_runs = Json::object();
+  std::uint64_t rtl_cycles = 0, rtl_cycles_min = 0, rtl_cycles_max = 0;
+  std::size_t rtl_steps = 0, rtl_mismatched = 0;
+  double rtl_wall = 0.0;
+  bool rtl_lengths_differ = false;
   for (const Scenario& sc : standard_scenarios()) {
     Json sj = scenario_json(sc, DlcCourse(vp, sc.dlc_entry_x));
+    std::vector<TraceRow> csim_trace;
     for (const std::string& a : allocators) {
       const std::string label = sc.name + "/" + a;
       const RunResult r = run_one(sc, a, pso, ControlParams{}, true,
@@ -94,14 +107,62 @@ int run(int argc, char** argv) {
         golden_traces.push_back(r.trace);
         dlc_entry.push_back(sc.dlc_entry_x);
       }
+      if (a == "mpc_csim") csim_trace = r.trace;
       sj["allocators"][a] = aj;
       std::fprintf(stderr, "  J1e %.4g J2e %.4g J3e %.4g max|beta| %.2f deg  %s  (%.2f s)\n",
                    r.metrics.j1e, r.metrics.j2e, r.metrics.j3e, r.metrics.max_abs_beta_deg,
                    r.metrics.verdict.c_str(), r.wall_s);
     }
+#ifdef TVA_HAVE_RTL
+    if (!p.has("no-rtl")) {
+      // The RTL top in the loop, called directly: its torques against mpc_csim's, step by step.
+      const std::string label = sc.name + "/mpc_rtl_core";
+      rtl::RtlAllocator core;
+      const RunResult r = run_with(sc, core, ControlParams{}, false,
+                                   [&](int k, int n) { cli::progress_line(label, k, n); });
+      const std::string trace = "trace_" + sc.name + "_mpc_rtl_core.csv";
+      write_trace_csv((out / trace).string(), r.trace);
+      Json aj = metrics_json(r.metrics);
+      aj["trace"] = trace;
+      aj["wall_s"] = r.wall_s;
+      sj["allocators"]["mpc_rtl_core"] = aj;
+      const TorqueComparison c = compare_torques(r.trace, csim_trace);
+      Json rj = Json::object();
+      rj["steps_compared"] = static_cast<double>(c.steps_compared);
+      rj["steps_mismatched"] = static_cast<double>(c.steps_mismatched);
+      rj["first_mismatch_step"] = static_cast<double>(c.first_mismatch);
+      rj["solves"] = static_cast<double>(core.solves());
+      rj["cycles"] = static_cast<double>(core.total_cycles());
+      rj["sim_cycles_per_s"] = static_cast<double>(core.total_cycles()) / r.wall_s;
+      rtl_runs[sc.name] = rj;
+      rtl_steps += c.steps_compared;
+      rtl_mismatched += c.steps_mismatched;
+      rtl_lengths_differ = rtl_lengths_differ || c.length_differs;
+      rtl_cycles += core.total_cycles();
+      rtl_wall += r.wall_s;
+      rtl_cycles_min = rtl_cycles_min == 0 ? core.min_cycles() : std::min(rtl_cycles_min, core.min_cycles());
+      rtl_cycles_max = std::max(rtl_cycles_max, core.max_cycles());
+      std::fprintf(stderr, "  rtl vs csim: %zu steps, %zu mismatched; %llu cycles per solve; %.3g cycles/s\n",
+                   c.steps_compared, c.steps_mismatched,
+                   static_cast<unsigned long long>(core.max_cycles()),
+                   static_cast<double>(core.total_cycles()) / r.wall_s);
+    }
+#endif
     scs[sc.name] = sj;
   }
   report["scenarios"] = scs;
+  if (rtl_steps > 0) {
+    Json rj = Json::object();
+    rj["allocator"] = "mpc_rtl_core";
+    rj["cycles_per_solve"] = static_cast<double>(rtl_cycles_max);
+    rj["cycles_per_solve_min"] = static_cast<double>(rtl_cycles_min);
+    rj["cycles_per_solve_model"] = hls::solve_cycles();
+    rj["steps_compared"] = static_cast<double>(rtl_steps);
+    rj["steps_mismatched"] = static_cast<double>(rtl_mismatched + (rtl_lengths_differ ? 1 : 0));
+    rj["sim_cycles_per_s"] = static_cast<double>(rtl_cycles) / rtl_wall;
+    rj["runs"] = rtl_runs;
+    report["rtl"] = rj;
+  }
 
   if (!p.has("no-quality")) {
     // Every recorded mpc_golden request of both runs, in order (the PSO's warm start needs the

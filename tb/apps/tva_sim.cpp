@@ -2,8 +2,12 @@
 // trace, the allocation requests and the metrics as JSON).
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <iostream>
 
+#ifdef TVA_HAVE_RTL
+#include "rtl/rtl_allocator.hpp"
+#endif
 #include "alloc/request_io.hpp"
 #include "common_opts.hpp"
 #include "report.hpp"
@@ -25,7 +29,10 @@ int run(int argc, char** argv) {
   p.option("grade", "G", "grade after the slope start, tan(theta) (0.17 = 17 %)");
   p.option("slope-start", "X", "X position where the grade begins [m] (default 200)");
   p.option("duration", "T", "simulated time [s] (default 15)");
-  p.option("allocator", "NAME", "none, sca, mpc_golden (default) or mpc_exact");
+  p.option("allocator", "NAME",
+           "none, sca, mpc_golden (default), mpc_exact, mpc_csim (fixed-point C simulation) or "
+           "mpc_rtl_core (the Verilated RTL top, when built)");
+  p.option("fst", "OUT.fst", "with mpc_rtl_core: write an FST trace of every clock (GTKWave)");
   cli::add_pso_options(p);
   cli::add_control_options(p);
   p.option("trace", "OUT.csv", "write the per-period trace");
@@ -59,10 +66,18 @@ int run(int argc, char** argv) {
   const PsoConfig pso = cli::pso_from(p);
   const bool quiet = p.has("quiet");
   const std::string label = sc.name + "/" + alloc;
-  const RunResult r = run_one(sc, alloc, pso, cli::control_from(p), p.has("requests"),
-                              [&](int k, int n) {
-                                if (!quiet) cli::progress_line(label, k, n);
-                              });
+  const auto progress = [&](int k, int n) {
+    if (!quiet) cli::progress_line(label, k, n);
+  };
+  if (p.has("fst") && alloc != "mpc_rtl_core") throw std::runtime_error("--fst needs --allocator mpc_rtl_core");
+  std::unique_ptr<Allocator> owned;
+#ifdef TVA_HAVE_RTL
+  if (auto f = p.str("fst")) owned = std::make_unique<rtl::RtlAllocator>(*f);
+#else
+  if (alloc == "mpc_rtl_core") throw std::runtime_error("mpc_rtl_core: this build has no RTL (TVA_BUILD_RTL=OFF)");
+#endif
+  const RunResult r = owned ? run_with(sc, *owned, cli::control_from(p), p.has("requests"), progress)
+                            : run_one(sc, alloc, pso, cli::control_from(p), p.has("requests"), progress);
   const Metrics& m = r.metrics;
   std::printf("scenario %s: mu %.2f, %.0f km/h, grade %.1f %% from %.0f m, %.1f s\n",
               sc.name.c_str(), sc.mu, sc.speed_kmh, 100 * sc.grade, sc.slope_start_x,

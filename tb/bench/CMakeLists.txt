@@ -5,3 +5,10 @@ target_link_libraries(tva_bench_alloc PRIVATE tva_alloc tva_hls_alloc benchmark:
 
 add_executable(tva_alloc_quality tva_alloc_quality.cpp)
 target_link_libraries(tva_alloc_quality PRIVATE tva_alloc tva_warnings)
+
+# RTL cycles per solve against the model and the paper, Verilator speed (when the RTL is built).
+if(TARGET tva_tb_rtl)
+  add_executable(tva_bench_rtl tva_bench_rtl.cpp ../apps/cli.cpp)
+  target_include_directories(tva_bench_rtl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(tva_bench_rtl PRIVATE tva_tb tva_tb_rtl tva_warnings)
+endif()

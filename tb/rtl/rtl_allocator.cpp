@@ -1,5 +1,6 @@
 #include "rtl_allocator.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <type_traits>
 
@@ -75,12 +76,14 @@ hls::FxResponse RtlAllocator::solve(const hls::FxRequest& q) {
     s->req_valid_i = 0;
     ++n;
     if (s->iter_valid_o) {
-      trace_.push_back({static_cast<int>(s->iter_gbest_o), bits_of(s->iter_cost_o, 0, C::CostT::width)});
+      trace_.push_back({static_cast<int>(s->iter_gbest_o), bits_of(s->iter_cost_o, 0, C::CostT::width), s.cycle()});
     }
     done = s->resp_valid_o;
     if (n > kHangCycles) throw std::runtime_error("mpc_rtl_core: no response within " + std::to_string(kHangCycles) + " cycles");
   }
   last_cycles_ = n;
+  min_cycles_ = solves_ == 0 ? n : std::min(min_cycles_, n);
+  max_cycles_ = solves_ == 0 ? n : std::max(max_cycles_, n);
   ++solves_;
   hls::FxResponse out;
   for (int i = 0; i < kWheels; ++i)

@@ -19,6 +19,7 @@ namespace tva::rtl {
 struct IterTrace {
   int gbest = 0;
   std::uint64_t cost_raw = 0;  // CostT pattern
+  std::uint64_t cycle = 0;     // the edge after which iter_valid_o was seen (since construction)
 };
 
 class RtlAllocator final : public Allocator {
@@ -41,6 +42,9 @@ class RtlAllocator final : public Allocator {
   std::uint64_t last_cycles() const { return last_cycles_; }
   std::uint64_t total_cycles() const;
   std::uint64_t solves() const { return solves_; }
+  // Fewest and most cycles of any solve so far (equal when the schedule is fixed, as designed).
+  std::uint64_t min_cycles() const { return min_cycles_; }
+  std::uint64_t max_cycles() const { return max_cycles_; }
   // Global best after each iteration of the last solve (Iterations + 1 entries).
   const std::vector<IterTrace>& last_trace() const { return trace_; }
 
@@ -49,6 +53,7 @@ class RtlAllocator final : public Allocator {
   std::unique_ptr<Impl> impl_;
   std::uint64_t last_cycles_ = 0;
   std::uint64_t solves_ = 0;
+  std::uint64_t min_cycles_ = 0, max_cycles_ = 0;
   std::vector<IterTrace> trace_;
 };
 

@@ -17,10 +17,11 @@ TEST(CycleModel, SolveFitsTheBudget) {
   EXPECT_EQ(c, setup_cycles() + (FxConfig::iterations + 1) * (FxConfig::particles + FxConfig::eval_latency) +
                    kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
-  // The set-up table in the header (rtl/setup/tva_setup.sv): 25 cycles with the operator
-  // latencies stated there; the swarm 65 x 28 + 2 = 1822.
-  EXPECT_EQ(setup_cycles(), 25);
-  EXPECT_EQ(c, 1847);
+  // The set-up table in the header (rtl/setup/tva_setup.sv): 8 + E + G + H + kWheels = 8 + 6 + 7
+  // + 3 + 4 = 28 cycles with the operator latencies stated there (wheel 3's M_2 = g G_2 is the
+  // last output); the swarm (I + 1)(P + L) + final = 65 x (16 + 12) + 2 = 1822.
+  EXPECT_EQ(setup_cycles(), 28);
+  EXPECT_EQ(c, 1850);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {

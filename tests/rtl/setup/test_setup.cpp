@@ -1,5 +1,5 @@
 // tva_setup (rtl/setup) against setup_model() of hls/alloc/pso_mpc.hpp: every field of FxModelT
-// bit for bit, done_o exactly hls::setup_cycles() edges after the start (edge 1 = the request
+// bit for bit (with the response form gm, mc, xs, mzx), done_o exactly hls::setup_cycles() edges after the start (edge 1 = the request
 // register), outputs held until the next start. Requests: realistic ones (quality.hpp), random
 // ones over the validated range, raw bit patterns over the whole payload types, and edge cases
 // (loads 0 and max, speeds 0 / below the model minimum / max, mu 0 and max, kappa extremes,
@@ -43,14 +43,14 @@ T from_bits(std::uint64_t b) {
 
 // A field of the model as raw patterns, for the comparison and the message.
 struct Field {
-  const char* name;
+  std::string name;
   int width;
   bool is_signed;
   double lsb;
 };
 
 template <class T>
-Field field(const char* name) {
+Field field(const std::string& name) {
   return Field{name, T::width, T::sign, std::ldexp(1.0, -(T::width - T::i_width))};
 }
 
@@ -107,12 +107,31 @@ class SetupBench {
             raw_of(m.gain[i]));
       check(field<Cfg::KlimT>("klim"), i, bits_of(sim_->klim_o, i * Cfg::KlimT::width, Cfg::KlimT::width),
             raw_of(m.klim[i]));
-      check(field<Cfg::SlipT>("x0"), i, bits_of(sim_->x0_o, i * Cfg::SlipT::width, Cfg::SlipT::width), raw_of(m.x0[i]));
+      check(field<Cfg::KappaT>("x0"), i, bits_of(sim_->x0_o, i * Cfg::KappaT::width, Cfg::KappaT::width),
+            raw_of(m.x0[i]));
       check(field<Cfg::CkT>("ck"), i, bits_of(sim_->ck_o, i * Cfg::CkT::width, Cfg::CkT::width), raw_of(m.ck[i]));
       check(field<Cfg::TorqueT>("t_prev"), i, bits_of(sim_->tprev_o, i * Cfg::TorqueT::width, Cfg::TorqueT::width),
             raw_of(m.t_prev[i]));
       check(field<Cfg::TorqueT>("sca"), i, bits_of(sim_->sca_o, i * Cfg::TorqueT::width, Cfg::TorqueT::width),
             raw_of(m.sca[i]));
+    }
+    // Response form, step-major: element (k, i) of a [steps][wheels] field at (k * kWheels + i).
+    for (int k = 0; k < kHorizon; ++k) {
+      char ks[16];
+      std::snprintf(ks, sizeof ks, "[%d]", k);
+      for (int i = 0; i < kWheels; ++i) {
+        const int e = k * kWheels + i;
+        if (k < kHorizon - 1) {
+          check(field<Cfg::GmT>(std::string("gm") + ks), i, bits_of(sim_->gm_o, e * Cfg::GmT::width, Cfg::GmT::width),
+                raw_of(m.gm[k][i]));
+        }
+        check(field<Cfg::MCoefT>(std::string("mc") + ks), i, bits_of(sim_->mc_o, e * Cfg::MCoefT::width, Cfg::MCoefT::width),
+              raw_of(m.mc[k][i]));
+        check(field<Cfg::XAccT>(std::string("xs") + ks), i, bits_of(sim_->xs_o, e * Cfg::XAccT::width, Cfg::XAccT::width),
+              raw_of(m.xs[k][i]));
+      }
+      check(field<Cfg::MzAccT>(std::string("mzx") + ks), -1, bits_of(sim_->mzx_o, k * Cfg::MzAccT::width, Cfg::MzAccT::width),
+            raw_of(m.mzx[k]));
     }
     check(field<Cfg::TotalT>("tt_c"), -1, bits_of(sim_->ttc_o, 0, Cfg::TotalT::width), raw_of(m.tt_c));
     check(field<Cfg::MzT>("mzr"), -1, bits_of(sim_->mzr_o, 0, Cfg::MzT::width), raw_of(m.mzr));
@@ -325,6 +344,19 @@ std::vector<FxRequest> edge_requests() {
     add([&](FxRequest& r) { r.mz_ref = min_val<Cfg::MzRefT>(); r.tt = min_val<Cfg::TotalT>(); });
     add([](FxRequest& r) { r.mz_ref = Cfg::MzRefT(1000.0); r.tt = Cfg::TotalT(1990.0); });
     add([](FxRequest& r) { r.mz_ref = Cfg::MzRefT(-1000.0); r.tt = Cfg::TotalT(-1990.0); });
+    // largest |X_j| and |MzX_j|: extreme slips whose g_i X_{j,i} all have one sign (gain sign =
+    // wheel side), maximal loads, Phi near 1 (fast) and near 0 (slow)
+    for (int sgn = -1; sgn <= 1; sgn += 2) {
+      for (const double v : {0.0, 255.0}) {
+        add([&](FxRequest& r) {
+          for (int i = 0; i < kWheels; ++i) {
+            r.kappa[i] = (kWheelSide[i] * sgn > 0.0) ? max_val<Cfg::KappaT>() : min_val<Cfg::KappaT>();
+            r.fz[i] = max_val<Cfg::FzT>();
+          }
+          r.v = Cfg::SpeedT(v);
+        });
+      }
+    }
     // everything at once
     add([](FxRequest& r) {
       for (auto& f : r.fz) f = max_val<Cfg::FzT>();

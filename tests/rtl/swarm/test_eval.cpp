@@ -6,7 +6,8 @@
 // Models come from setup_model() of realistic requests and of edge-case requests (Tt at and
 // beyond +-4 Te_max, t_prev at and beyond its limits, huge Mz_ref, small mu, minimum speed,
 // extreme slips, zeros), and, for the saturation paths of the cost, synthetic models with every
-// field over its full type range. Particles: all three modes; positions, bests and velocities
+// field read by the cost (G, M, X, MzX, klim, ...) over its full type range, at its extremes and
+// just inside them (each saturating conversion of cost() is counted and must have acted). Particles: all three modes; positions, bests and velocities
 // over the full type ranges, inside and near the box; lane words random and at their extremes.
 // On a mismatch the first differing field is printed with its stage, cycle, inputs and the C++
 // intermediate values (moved position, plan after the box clamp and after each repair pass).
@@ -85,6 +86,17 @@ struct Particle {
   std::uint32_t w[kDims] = {};
 };
 
+// Which saturating conversions of cost() acted for a plan (coverage of the RTL's clamps).
+struct SatFlags {
+  bool x_acc = false;   // an x += G u into XAccT
+  bool mz_acc = false;  // an Mz += M u into MzAccT
+  bool x_back = false;  // an x += G u inside XAccT after one that saturated (order matters)
+  bool mz_back = false; // the same for Mz
+  bool err = false;     // ErrT(Mz_ref - Mz)
+  bool slip = false;    // the dead zone into SlipT
+  bool xterm = false;   // x(k+H) into XTermT
+};
+
 struct Expected {
   std::uint64_t due = 0;  // sim.cycle() after which the outputs show this particle
   Particle in;
@@ -95,6 +107,7 @@ struct Expected {
   VelT v[kDims];
   FxPlan u;
   CostT cost;
+  SatFlags sat;
 };
 
 Expected reference(const FxModel& m, const Particle& p) {
@@ -145,6 +158,42 @@ T type_min() {
   t.template set_val<AC_VAL_MIN>();
   return t;
 }
+template <class T, class V>
+bool outside(const V& v) {
+  return v > type_max<T>() || v < type_min<T>();
+}
+// The loops of cost() once more, with the exact value beside every saturating conversion.
+SatFlags cost_saturations(const FxModel& m, const FxPlan& u) {
+  SatFlags f;
+  for (int j = 0; j < kH; ++j) {
+    Cfg::MzAccT mz = m.mzx[j];
+    bool mz_sat = false;
+    for (int i = 0; i < kW; ++i) {
+      Cfg::XAccT x = m.xs[j][i];
+      bool x_sat = false;
+      for (int l = 0; l <= j; ++l) {
+        const int lag = j - l;
+        const auto xe = x + (lag == 0 ? m.gamma[i] : m.gm[lag - 1][i]) * u.t[l][i];
+        const auto me = mz + m.mc[lag][i] * u.t[l][i];
+        f.x_back = f.x_back || (x_sat && xe < type_max<Cfg::XAccT>() && xe > type_min<Cfg::XAccT>());
+        f.mz_back = f.mz_back || (mz_sat && me < type_max<Cfg::MzAccT>() && me > type_min<Cfg::MzAccT>());
+        x_sat = x_sat || outside<Cfg::XAccT>(xe);
+        mz_sat = mz_sat || outside<Cfg::MzAccT>(me);
+        f.x_acc = f.x_acc || x_sat;
+        f.mz_acc = f.mz_acc || mz_sat;
+        x = xe;
+        mz = me;
+      }
+      const auto up = x - m.klim[i];
+      const auto lo = x + m.klim[i];
+      f.slip = f.slip || (up > 0 && outside<Cfg::SlipT>(up)) || (lo < 0 && outside<Cfg::SlipT>(lo));
+      if (j == kH - 1) f.xterm = f.xterm || outside<Cfg::XTermT>(x);
+    }
+    f.err = f.err || outside<Cfg::ErrT>(m.mzr - mz);
+  }
+  return f;
+}
+
 // What the compared particles exercised (from the C++ reference), printed per test.
 struct Coverage {
   long modes[3] = {};
@@ -152,6 +201,8 @@ struct Coverage {
   long x_clamped = 0;  // coordinates whose new position is lo or hi (MOVE)
   long pass_active[Cfg::repair_passes + 1] = {};  // steps that repair pass k (1..) changed
   long cost_saturated = 0;
+  long sat_x_acc = 0, sat_mz_acc = 0, sat_err = 0, sat_slip = 0, sat_xterm = 0;  // plans
+  long back_x = 0, back_mz = 0;  // plans where a sum went back inside after saturating
 
   void add(const Expected& e) {
     ++modes[e.in.mode];
@@ -172,12 +223,22 @@ struct Coverage {
       }
     }
     if (e.cost == type_max<CostT>()) ++cost_saturated;
+    sat_x_acc += e.sat.x_acc;
+    sat_mz_acc += e.sat.mz_acc;
+    sat_err += e.sat.err;
+    sat_slip += e.sat.slip;
+    sat_xterm += e.sat.xterm;
+    back_x += e.sat.x_back;
+    back_mz += e.sat.mz_back;
   }
   void print(const char* what) const {
     std::printf("%s: modes move/random/given %ld/%ld/%ld; coordinates with |v'| = vmax %ld, x' at the "
                 "box %ld; steps changed by repair pass 1/2/3 %ld/%ld/%ld; cost saturated %ld\n",
                 what, modes[0], modes[1], modes[2], v_clamped, x_clamped, pass_active[1], pass_active[2],
                 pass_active[Cfg::repair_passes], cost_saturated);
+    std::printf("%s: plans with a saturating x += G u %ld (back inside later %ld), Mz += M u %ld (%ld), "
+                "ErrT %ld, SlipT %ld, XTermT %ld\n",
+                what, sat_x_acc, back_x, sat_mz_acc, back_mz, sat_err, sat_slip, sat_xterm);
   }
 };
 
@@ -192,13 +253,18 @@ class EvalBench {
     model_ = m;
     auto& t = sim_.model();
     for (int i = 0; i < kW; ++i) {
-      set_bits(t.phi_i, i * Cfg::PhiT::width, Cfg::PhiT::width, raw(m.phi[i]));
       set_bits(t.gamma_i, i * Cfg::GammaT::width, Cfg::GammaT::width, raw(m.gamma[i]));
-      set_bits(t.gain_i, i * Cfg::GainT::width, Cfg::GainT::width, raw(m.gain[i]));
       set_bits(t.klim_i, i * Cfg::KlimT::width, Cfg::KlimT::width, raw(m.klim[i]));
-      set_bits(t.x0_i, i * Cfg::SlipT::width, Cfg::SlipT::width, raw(m.x0[i]));
       set_bits(t.tprev_i, i * TorqueT::width, TorqueT::width, raw(m.t_prev[i]));
+      for (int k = 0; k < kH - 1; ++k)
+        set_bits(t.gm_i, (k * kW + i) * Cfg::GmT::width, Cfg::GmT::width, raw(m.gm[k][i]));
+      for (int j = 0; j < kH; ++j) {
+        set_bits(t.mc_i, (j * kW + i) * Cfg::MCoefT::width, Cfg::MCoefT::width, raw(m.mc[j][i]));
+        set_bits(t.xs_i, (j * kW + i) * Cfg::XAccT::width, Cfg::XAccT::width, raw(m.xs[j][i]));
+      }
     }
+    for (int j = 0; j < kH; ++j)
+      set_bits(t.mzx_i, j * Cfg::MzAccT::width, Cfg::MzAccT::width, raw(m.mzx[j]));
     set_bits(t.ttc_i, 0, Cfg::TotalT::width, raw(m.tt_c));
     set_bits(t.mzr_i, 0, Cfg::MzT::width, raw(m.mzr));
   }
@@ -218,6 +284,7 @@ class EvalBench {
         set_bits(t.words_i, d * kWordBits, kWordBits, p->w[d]);
       }
       Expected e = reference(model_, *p);
+      e.sat = cost_saturations(model_, e.u);
       e.due = sim_.cycle() + kStages;
       queue_.push_back(e);
       ++particles_;
@@ -306,10 +373,14 @@ class EvalBench {
     std::ostringstream s;
     const FxModel& m = model_;
     s << "model: tt_c " << show(m.tt_c) << ", mzr " << show(m.mzr) << "\n";
-    for (int i = 0; i < kW; ++i)
-      s << "  wheel " << i << ": phi " << show(m.phi[i]) << ", gamma " << show(m.gamma[i]) << ", gain "
-        << show(m.gain[i]) << ", klim " << show(m.klim[i]) << ", x0 " << show(m.x0[i]) << ", t_prev "
-        << show(m.t_prev[i]) << "\n";
+    for (int j = 0; j < kH; ++j) s << "  MzX_" << j + 1 << " " << show(m.mzx[j]) << "\n";
+    for (int i = 0; i < kW; ++i) {
+      s << "  wheel " << i << ": gamma " << show(m.gamma[i]);
+      for (int k = 0; k < kH - 1; ++k) s << ", G_" << k + 1 << " " << show(m.gm[k][i]);
+      for (int j = 0; j < kH; ++j) s << ", M_" << j << " " << show(m.mc[j][i]);
+      for (int j = 0; j < kH; ++j) s << ", X_" << j + 1 << " " << show(m.xs[j][i]);
+      s << ", klim " << show(m.klim[i]) << ", t_prev " << show(m.t_prev[i]) << "\n";
+    }
     s << "particle: mode " << mode_name(e.in.mode) << ", idx " << e.in.idx << "\n";
     for (int d = 0; d < kDims; ++d) {
       char w[16];
@@ -483,26 +554,46 @@ std::vector<AllocRequest> edge_requests(std::size_t n, std::uint64_t seed) {
   return base;
 }
 
-// A model with every field over its full type range (or at an extreme): the cost's saturation
-// paths (slip state, Mz error, CostT) that a set-up model never reaches.
+// max - k or min + k with k below 2^(F + 1) LSBs (two units: the size of one product G u or M u).
+template <class T>
+T inside_extreme(bool top, std::uint64_t r) {
+  static_assert(T::width < 63 && T::width - T::i_width + 1 < 63);
+  const long long k = static_cast<long long>(r % (1ULL << (T::width - T::i_width + 1)));
+  const long long hi = T::sign ? (1LL << (T::width - 1)) - 1 : (1LL << T::width) - 1;
+  const long long lo = T::sign ? -(1LL << (T::width - 1)) : 0;
+  const long long v = top ? hi - k : lo + k;
+  return from_raw<T>(v < lo ? lo : (v > hi ? hi : v));
+}
+
+// A model with its fields over their full type ranges, at an extreme or just inside one: the
+// cost's saturation paths (the XAccT and MzAccT sums, Mz error, dead zone, x(k+H), CostT) that a
+// set-up model never reaches.
 FxModel synthetic_model(std::mt19937_64& g) {
   FxModel m = setup_model<Cfg>(quantise_request<Cfg>(realistic_requests(1, g(), VehicleParams{})[0]));
+  // Half of the fields keep their set-up value, so that saturated and unsaturated sums meet.
   auto pick = [&](auto& field) {
     using T = std::remove_reference_t<decltype(field)>;
-    switch (g() % 4) {
+    if (g() % 2) return;
+    switch (g() % 6) {
       case 0: field = type_max<T>(); break;
       case 1: field = type_min<T>(); break;
+      // a few LSB of the products' range inside an extreme (clamp, then back inside)
+      case 2: field = inside_extreme<T>(true, g()); break;
+      case 3: field = inside_extreme<T>(false, g()); break;
       default: field = uniform_raw<T>(g); break;
     }
   };
   for (int i = 0; i < kW; ++i) {
-    pick(m.phi[i]);
     pick(m.gamma[i]);
-    pick(m.gain[i]);
+    for (int k = 0; k < kH - 1; ++k) pick(m.gm[k][i]);
+    for (int j = 0; j < kH; ++j) {
+      pick(m.mc[j][i]);
+      pick(m.xs[j][i]);
+    }
     pick(m.klim[i]);
-    pick(m.x0[i]);
     pick(m.t_prev[i]);
   }
+  for (int j = 0; j < kH; ++j) pick(m.mzx[j]);
   pick(m.tt_c);
   pick(m.mzr);
   return m;
@@ -575,7 +666,15 @@ TEST(RtlEval, SyntheticFullRangeModels) {
               b.compared(), b.cycles_checked());
   EXPECT_EQ(b.compared(), 60L * 300L);
   b.coverage().print("synthetic");
-  EXPECT_GT(b.coverage().cost_saturated, 0);
+  // CostT cannot saturate any more: with ErrT, SlipT and XTermT clamped, the largest cost (about
+  // 5e11, mostly the slip term) is below 2^CostI = 1.8e13; cost_saturated is printed, not asserted.
+  EXPECT_GT(b.coverage().sat_x_acc, 0);
+  EXPECT_GT(b.coverage().sat_mz_acc, 0);
+  EXPECT_GT(b.coverage().back_x, 0);
+  EXPECT_GT(b.coverage().back_mz, 0);
+  EXPECT_GT(b.coverage().sat_err, 0);
+  EXPECT_GT(b.coverage().sat_slip, 0);
+  EXPECT_GT(b.coverage().sat_xterm, 0);
 }
 
 TEST(RtlEval, BubblesResetAndExactLatency) {

@@ -182,14 +182,19 @@ class SwarmBench {
   }
   void drive_model(const FxModel& m) {
     for (int i = 0; i < kWheels; ++i) {
-      set_bits(sim_->phi_i, i * Cfg::PhiT::width, Cfg::PhiT::width, raw_of(m.phi[i]));
       set_bits(sim_->gamma_i, i * Cfg::GammaT::width, Cfg::GammaT::width, raw_of(m.gamma[i]));
-      set_bits(sim_->gain_i, i * Cfg::GainT::width, Cfg::GainT::width, raw_of(m.gain[i]));
       set_bits(sim_->klim_i, i * Cfg::KlimT::width, Cfg::KlimT::width, raw_of(m.klim[i]));
-      set_bits(sim_->x0_i, i * Cfg::SlipT::width, Cfg::SlipT::width, raw_of(m.x0[i]));
       set_bits(sim_->tprev_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, raw_of(m.t_prev[i]));
       set_bits(sim_->sca_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, raw_of(m.sca[i]));
+      for (int k = 0; k < kHorizon - 1; ++k)
+        set_bits(sim_->gm_i, (k * kWheels + i) * Cfg::GmT::width, Cfg::GmT::width, raw_of(m.gm[k][i]));
+      for (int j = 0; j < kHorizon; ++j) {
+        set_bits(sim_->mc_i, (j * kWheels + i) * Cfg::MCoefT::width, Cfg::MCoefT::width, raw_of(m.mc[j][i]));
+        set_bits(sim_->xs_i, (j * kWheels + i) * Cfg::XAccT::width, Cfg::XAccT::width, raw_of(m.xs[j][i]));
+      }
     }
+    for (int j = 0; j < kHorizon; ++j)
+      set_bits(sim_->mzx_i, j * Cfg::MzAccT::width, Cfg::MzAccT::width, raw_of(m.mzx[j]));
     set_bits(sim_->ttc_i, 0, Cfg::TotalT::width, raw_of(m.tt_c));
     set_bits(sim_->mzr_i, 0, Cfg::MzT::width, raw_of(m.mzr));
   }

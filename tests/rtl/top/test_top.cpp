@@ -13,6 +13,7 @@
 #include "alloc/cycle_model.hpp"
 #include "alloc/quality.hpp"
 #include "closed_loop.hpp"
+#include "report.hpp"
 #include "rtl/rtl_allocator.hpp"
 #include "scenario.hpp"
 
@@ -61,13 +62,16 @@ void run_sequence(const std::string& what, const std::vector<AllocRequest>& reqs
     for (int it = 0; it <= C::iterations; ++it) {
       const rtl::IterTrace& t = rtl.last_trace()[static_cast<std::size_t>(it)];
       ASSERT_EQ(t.gbest, csim.trace_gbest(it))
-          << what << " request " << k << " iteration " << it << ": gbest particle; " << describe(reqs[k]);
+          << what << " request " << k << " iteration " << it << " (cycle " << t.cycle
+          << "): gbest particle; " << describe(reqs[k]);
       ASSERT_EQ(t.cost_raw, raw_bits(csim.trace_gbest_cost(it)))
-          << what << " request " << k << " iteration " << it << ": gbest cost; " << describe(reqs[k]);
+          << what << " request " << k << " iteration " << it << " (cycle " << t.cycle
+          << "): gbest cost; " << describe(reqs[k]);
     }
     for (int i = 0; i < kWheels; ++i) {
       ASSERT_EQ(raw_bits(got.tc[i]), raw_bits(want.tc[i]))
-          << what << " request " << k << " wheel " << i << ": rtl " << got.tc[i].to_double()
+          << what << " request " << k << " wheel " << i << " (response at cycle "
+          << rtl.total_cycles() << "): rtl " << got.tc[i].to_double()
           << " Nm, csim " << want.tc[i].to_double() << " Nm; " << describe(reqs[k]);
     }
     ASSERT_EQ(static_cast<unsigned>(got.status.to_uint()), static_cast<unsigned>(want.status.to_uint()))
@@ -127,6 +131,26 @@ TEST(RtlTop, EqualsCsimOnTenThousandRequests) {
   std::printf("[rtl_top] %zu solves equal bit for bit, %zu iterations' global bests equal, %d cycles each\n",
               n.solves, n.iterations, hls::solve_cycles());
   EXPECT_GE(n.solves, 10000u);
+}
+
+// Both scenarios with the RTL top in the plant loop (called directly): its torques equal the C
+// simulation's at every step, and every solve takes the cycle model's count.
+TEST(RtlTop, ClosedLoopEqualsCsimAtEveryStep) {
+  for (const Scenario& sc : standard_scenarios()) {
+    rtl::RtlAllocator core;
+    const RunResult r = run_with(sc, core);
+    const RunResult c = run_one(sc, "mpc_csim");
+    const TorqueComparison cmp = compare_torques(r.trace, c.trace);
+    EXPECT_FALSE(cmp.length_differs) << sc.name;
+    EXPECT_EQ(cmp.steps_mismatched, 0u) << sc.name << ": first mismatch at step " << cmp.first_mismatch;
+    EXPECT_GE(cmp.steps_compared, 1500u) << sc.name;
+    EXPECT_EQ(core.min_cycles(), static_cast<std::uint64_t>(hls::solve_cycles())) << sc.name;
+    EXPECT_EQ(core.max_cycles(), static_cast<std::uint64_t>(hls::solve_cycles())) << sc.name;
+    EXPECT_EQ(r.metrics.j1e, c.metrics.j1e) << sc.name;
+    std::printf("[rtl_top] %s: %zu steps equal, %llu solves x %d cycles, %.3g cycles/s in the loop\n",
+                sc.name.c_str(), cmp.steps_compared, static_cast<unsigned long long>(core.solves()),
+                hls::solve_cycles(), static_cast<double>(core.total_cycles()) / r.wall_s);
+  }
 }
 
 }  // namespace

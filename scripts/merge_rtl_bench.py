@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Adds the RTL benchmark (tva_bench_rtl --json, DIR/bench_rtl.json) to report.json
+("rtl_benchmark") and report.md (a table: cycles per solve against the model, the paper and the
+one-particle-per-clock bound; Verilator speed).
+
+Usage: merge_rtl_bench.py --report DIR [--bench FILE]
+Speeds are measurements of this machine, reported as figures, never asserted.
+"""
+import argparse
+import json
+import os
+import sys
+
+MARK = "## RTL cycles per solve and simulation speed"
+
+ROWS = [
+    ("cycles_per_solve", "cycles per solve, counted on the RTL", "{:.0f}"),
+    ("cycles_per_solve_model", "cycles per solve, C++ cycle model", "{:.0f}"),
+    ("paper_cycles", "paper (Table 3)", "{:.0f}"),
+    ("ratio_to_paper", "fewer cycles than the paper", "{:.1f}x"),
+    ("bound_cycles", "bound: evaluations / lanes + pipeline depth", "{:.0f}"),
+    ("ratio_to_bound", "this design over the bound", "{:.2f}x"),
+    ("sim_cycles_per_s_solves", "Verilator, back-to-back solves [cycles/s]", "{:.3g}"),
+    ("sim_cycles_per_s_closed_loop", "Verilator, full closed loop [cycles/s]", "{:.3g}"),
+]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--report", required=True, metavar="DIR", help="report directory")
+    ap.add_argument("--bench", metavar="FILE", help="benchmark JSON (default DIR/bench_rtl.json)")
+    args = ap.parse_args(argv)
+    bench_path = args.bench or os.path.join(args.report, "bench_rtl.json")
+    rj = os.path.join(args.report, "report.json")
+    md = os.path.join(args.report, "report.md")
+    try:
+        with open(bench_path) as f:
+            bench = json.load(f)
+        with open(rj) as f:
+            report = json.load(f)
+        with open(md) as f:
+            text = f.read()
+    except (OSError, json.JSONDecodeError) as e:
+        print(f"merge_rtl_bench.py: {e}", file=sys.stderr)
+        return 1
+    missing = [k for k, _, _ in ROWS if k not in bench]
+    if missing:
+        print(f"merge_rtl_bench.py: {bench_path}: missing {', '.join(missing)}", file=sys.stderr)
+        return 1
+    report["rtl_benchmark"] = bench
+    with open(rj, "w") as f:
+        json.dump(report, f, indent=2)
+        f.write("\n")
+    rows = [MARK, "", "tva_bench_rtl on this machine (speeds are figures, not targets).", "",
+            "| figure | value |", "|---|---|"]
+    rows += [f"| {label} | {fmt.format(bench[k])} |" for k, label, fmt in ROWS]
+    if MARK in text:
+        head, tail = text.split(MARK, 1)
+        nxt = tail.find("\n## ")
+        text = head.rstrip() + "\n" + (tail[nxt:] if nxt >= 0 else "")
+    text = text.rstrip() + "\n\n" + "\n".join(rows) + "\n"
+    with open(md, "w") as f:
+        f.write(text)
+    print(f"merge_rtl_bench.py: RTL benchmark into {rj} and {md}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
