@@ -11,6 +11,8 @@ import json
 import os
 import sys
 
+from report_sections import Report
+
 MARK = "## RTL cycles per solve and simulation speed"
 
 ROWS = [
@@ -32,37 +34,24 @@ def main(argv=None):
     ap.add_argument("--bench", metavar="FILE", help="benchmark JSON (default DIR/bench_rtl.json)")
     args = ap.parse_args(argv)
     bench_path = args.bench or os.path.join(args.report, "bench_rtl.json")
-    rj = os.path.join(args.report, "report.json")
-    md = os.path.join(args.report, "report.md")
     try:
         with open(bench_path) as f:
             bench = json.load(f)
-        with open(rj) as f:
-            report = json.load(f)
-        with open(md) as f:
-            text = f.read()
-    except (OSError, json.JSONDecodeError) as e:
+        rep = Report(args.report)
+    except (OSError, ValueError) as e:
         print(f"merge_rtl_bench.py: {e}", file=sys.stderr)
         return 1
     missing = [k for k, _, _ in ROWS if k not in bench]
     if missing:
         print(f"merge_rtl_bench.py: {bench_path}: missing {', '.join(missing)}", file=sys.stderr)
         return 1
-    report["rtl_benchmark"] = bench
-    with open(rj, "w") as f:
-        json.dump(report, f, indent=2)
-        f.write("\n")
-    rows = [MARK, "", "tva_bench_rtl on this machine (speeds are figures, not targets).", "",
+    rep.json["rtl_benchmark"] = bench
+    rows = ["tva_bench_rtl on this machine (speeds are figures, not targets).", "",
             "| figure | value |", "|---|---|"]
     rows += [f"| {label} | {fmt.format(bench[k])} |" for k, label, fmt in ROWS]
-    if MARK in text:
-        head, tail = text.split(MARK, 1)
-        nxt = tail.find("\n## ")
-        text = head.rstrip() + "\n" + (tail[nxt:] if nxt >= 0 else "")
-    text = text.rstrip() + "\n\n" + "\n".join(rows) + "\n"
-    with open(md, "w") as f:
-        f.write(text)
-    print(f"merge_rtl_bench.py: RTL benchmark into {rj} and {md}")
+    rep.set_section(MARK, rows)
+    rep.save()
+    print(f"merge_rtl_bench.py: RTL benchmark into {rep.json_path} and {rep.md_path}")
     return 0
 
 

@@ -7,9 +7,10 @@ Usage: merge_sweep.py --report DIR
 """
 import argparse
 import csv
-import json
 import os
 import sys
+
+from report_sections import Report
 
 MARK = "## Word lengths of the fixed-point allocator"
 
@@ -20,18 +21,13 @@ def main(argv=None):
     ap.add_argument("--report", required=True, metavar="DIR", help="report directory")
     args = ap.parse_args(argv)
     sweep_dir = os.path.join(args.report, "sweep")
-    rj = os.path.join(args.report, "report.json")
-    md = os.path.join(args.report, "report.md")
     try:
         with open(os.path.join(sweep_dir, "sweep.csv"), newline="") as f:
             rows = list(csv.DictReader(f))
         with open(os.path.join(sweep_dir, "sweep.md")) as f:
             sweep_md = f.read()
-        with open(rj) as f:
-            report = json.load(f)
-        with open(md) as f:
-            text = f.read()
-    except (OSError, json.JSONDecodeError) as e:
+        rep = Report(args.report)
+    except (OSError, ValueError) as e:
         print(f"merge_sweep.py: {e}", file=sys.stderr)
         return 1
     if not rows:
@@ -56,24 +52,16 @@ def main(argv=None):
         print(f"merge_sweep.py: sweep.csv: bad or missing column ({e})", file=sys.stderr)
         return 1
     chosen = [e for e in entries if e["chosen"]]
-    report["word_lengths"] = {"targets": targets,
-                              "chosen": chosen[0] if chosen else None,
-                              "sweep": entries}
-    with open(rj, "w") as f:
-        json.dump(report, f, indent=2)
-        f.write("\n")
+    rep.json["word_lengths"] = {"targets": targets,
+                                "chosen": chosen[0] if chosen else None,
+                                "sweep": entries}
     body = sweep_md.split("\n", 1)[1].strip() if sweep_md.startswith("#") else sweep_md.strip()
-    section = [MARK, "", body, ""]
+    section = [body, ""]
     if os.path.exists(os.path.join(sweep_dir, "sweep.png")):
-        section += ["![word-length sweep](sweep/sweep.png)", ""]
-    if MARK in text:
-        head, tail = text.split(MARK, 1)
-        nxt = tail.find("\n## ")
-        text = head.rstrip() + "\n" + (tail[nxt:] if nxt >= 0 else "")
-    text = text.rstrip() + "\n\n" + "\n".join(section)
-    with open(md, "w") as f:
-        f.write(text)
-    print(f"merge_sweep.py: {len(entries)} sweep points into {rj} and {md}")
+        section += ["![word-length sweep](sweep/sweep.png)"]
+    rep.set_section(MARK, section)
+    rep.save()
+    print(f"merge_sweep.py: {len(entries)} sweep points into {rep.json_path} and {rep.md_path}")
     return 0
 
 

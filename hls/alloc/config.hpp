@@ -152,7 +152,7 @@ struct FxConfigT {
 
   // ---------------------------------------------------------------- PSO
   // Positions (Hadamard coordinates, [-2 Te, 2 Te]): LSB 2^-7 Nm, so that (+-a+-b+-c)/2 lands on
-  // the torque LSB exactly. Velocities: |V| <= vmax = 200 Nm, LSB 2^-9.
+  // the torque LSB exactly. Velocities: |V| <= vmax = vmax_frac 4 Te_max = 100 Nm, LSB 2^-10.
   using PosT = ac_fixed<18, cfg::int_bits(2 * kVp.te_max) + 1, true, AC_RND, AC_SAT>;
   using VelT = ac_fixed<18, cfg::int_bits(kPso.vmax_frac * 4 * kVp.te_max) + 1, true, AC_RND, AC_SAT>;
   static_assert(PosT::width - PosT::i_width == torque_frac_bits - 1);
