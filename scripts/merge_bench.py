@@ -10,6 +10,8 @@ import json
 import os
 import sys
 
+from report_sections import Report
+
 MARK = "## Solve time per allocation"
 
 
@@ -20,14 +22,11 @@ def main(argv=None):
     ap.add_argument("--bench", metavar="FILE", help="benchmark JSON (default DIR/bench_alloc.json)")
     args = ap.parse_args(argv)
     bench_path = args.bench or os.path.join(args.report, "bench_alloc.json")
-    rj = os.path.join(args.report, "report.json")
-    md = os.path.join(args.report, "report.md")
     try:
         with open(bench_path) as f:
             bench = json.load(f)
-        with open(rj) as f:
-            report = json.load(f)
-    except (OSError, json.JSONDecodeError) as e:
+        rep = Report(args.report)
+    except (OSError, ValueError) as e:
         print(f"merge_bench.py: {e}", file=sys.stderr)
         return 1
     scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
@@ -43,34 +42,20 @@ def main(argv=None):
         print(f"merge_bench.py: {bench_path} holds no benchmarks", file=sys.stderr)
         return 1
     ctx = bench.get("context", {})
-    report["solve_time_us"] = {"machine": f"{ctx.get('num_cpus', '?')} x "
-                                          f"{ctx.get('mhz_per_cpu', '?')} MHz",
-                               **{k: round(v, 4) for k, v in times.items()}}
-    with open(rj, "w") as f:
-        json.dump(report, f, indent=2)
-        f.write("\n")
-    rows = [MARK, "",
-            "Wall time per call on this machine (tva_bench_alloc on the requests of the "
+    rep.json["solve_time_us"] = {"machine": f"{ctx.get('num_cpus', '?')} x "
+                                            f"{ctx.get('mhz_per_cpu', '?')} MHz",
+                                 **{k: round(v, 4) for k, v in times.items()}}
+    rows = ["Wall time per call on this machine (tva_bench_alloc on the requests of the "
             "mu = 0.3 mpc_golden run; Google Benchmark, single thread).", "",
             "| benchmark | time [us] | ratio to sca |", "|---|---|---|"]
     sca = times.get("solve.sca")
     for k, v in times.items():
         ratio = f"{v / sca:.3g}x" if sca else "-"
         rows.append(f"| {k} | {v:.3f} | {ratio} |")
-    try:
-        with open(md) as f:
-            text = f.read()
-    except OSError as e:
-        print(f"merge_bench.py: {e}", file=sys.stderr)
-        return 1
-    if MARK in text:
-        text = text[:text.index(MARK)].rstrip() + "\n"
-    text = text.rstrip() + "\n\n" + "\n".join(rows) + "\n"
-    with open(md, "w") as f:
-        f.write(text)
-    print(f"merge_bench.py: {len(times)} timings into {rj} and {md}")
+    rep.set_section(MARK, rows)
+    rep.save()
+    print(f"merge_bench.py: {len(times)} timings into {rep.json_path} and {rep.md_path}")
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -97,6 +97,15 @@ constexpr T from_raw(long long raw) {
   return t;
 }
 
+// The raw pattern of a fixed-point value: its width's low bits, zero-extended (the inverse of
+// from_raw; the form a value takes on an RTL port).
+template <class T>
+constexpr std::uint64_t to_raw(const T& t) {
+  static_assert(T::width <= 64, "to_raw: the pattern must fit 64 bits");
+  const std::uint64_t mask = T::width == 64 ? ~0ull : ((1ull << T::width) - 1);
+  return static_cast<std::uint64_t>(t.template slc<T::width>(0).to_uint64()) & mask;
+}
+
 // The golden sources of every constant.
 inline constexpr VehicleParams kVp{};
 inline constexpr TyreParams kTyre{};

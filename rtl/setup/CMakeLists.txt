@@ -2,10 +2,9 @@
 # of rtl/arith (TVA_RTL_ARITH_SOURCES, defined before this folder is added).
 set(TVA_RTL_SETUP_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_setup_mul.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/tva_setup_quant.sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/tva_setup_delay.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_setup_sca.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_setup.sv
   CACHE INTERNAL "set-up sources without the arith units (tva_setup.sv last)")
-tva_rtl_unit(tva_rtl_setup TOP tva_setup SOURCES ${TVA_RTL_ARITH_SOURCES} ${TVA_RTL_SETUP_SOURCES}
+tva_rtl_unit(tva_rtl_setup TOP tva_setup
+             SOURCES ${TVA_RTL_FX_SOURCES} ${TVA_RTL_ARITH_SOURCES} ${TVA_RTL_SETUP_SOURCES}
              LABELS setup)

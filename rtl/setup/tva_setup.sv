@@ -271,8 +271,8 @@ module tva_setup #(
   logic [BTsW-1:0]  bts_d, bts_q;
   tva_setup_mul #(.AW(tva_cfg_pkg::BTsCoefW), .AS(0), .BW(InvSpeedW), .BS(0)) u_bts_mul (
     .a_i(BTsCoef), .b_i(inv_v), .p_o(bts_p));
-  tva_setup_quant #(.InW(BtsPW), .InS(0), .Drop(BtsPF - tva_cfg_pkg::BTsF), .OutW(BTsW), .OutS(0), .Sat(1))
-    u_bts_q (.in_i(bts_p), .out_o(bts_d));
+  tva_fx_quant #(.InW(BtsPW), .InF(BtsPF), .InS(1'b0), .OutW(BTsW), .OutF(tva_cfg_pkg::BTsF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_bts_q (.a_i(bts_p), .y_o(bts_d));
   always_ff @(posedge clk_i) bts_q <= bts_d;
 
   // Tt clamp and status, t_prev clamp, x0 (= kappa), Mz_ref in kNm: written at edge 2.
@@ -306,8 +306,8 @@ module tva_setup #(
 
   tva_setup_mul #(.AW(MzRefW), .AS(1), .BW(tva_cfg_pkg::InvScaleW), .BS(0)) u_mzr_mul (
     .a_i(req_mzref_q), .b_i(InvScale), .p_o(mzr_p));
-  tva_setup_quant #(.InW(MzPW), .InS(1), .Drop(MzPF - tva_cfg_pkg::MzF), .OutW(MzW), .OutS(1), .Sat(1))
-    u_mzr_q (.in_i(mzr_p), .out_o(mzr_d));
+  tva_fx_quant #(.InW(MzPW), .InF(MzPF), .InS(1'b1), .OutW(MzW), .OutF(tva_cfg_pkg::MzF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_mzr_q (.a_i(mzr_p), .y_o(mzr_d));
 
   always_ff @(posedge clk_i) begin
     if (writes(cyc_q, 1, 0)) begin
@@ -344,8 +344,8 @@ module tva_setup #(
   tva_setup_mul #(.AW(FzW), .AS(0), .BW(tva_cfg_pkg::InvFz0W), .BS(0)) u_dfz_mul (
     .a_i(fz_dfz), .b_i(InvFz0), .p_o(dfz_p));
   assign dfz_s = signed'(DfzSW'(dfz_p)) - (DfzSW'(1) <<< DfzPF);
-  tva_setup_quant #(.InW(DfzSW), .InS(1), .Drop(DfzPF - DfzF), .OutW(DfzW), .OutS(1), .Sat(1)) u_dfz_q (
-    .in_i(dfz_s), .out_o(dfz_d));
+  tva_fx_quant #(.InW(DfzSW), .InF(DfzPF), .InS(1'b1), .OutW(DfzW), .OutF(DfzF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_dfz_q (
+    .a_i(dfz_s), .y_o(dfz_d));
   always_ff @(posedge clk_i) dfz_q <= dfz_d;
 
   // ---- StArg: arg = pkx3 dfz; lin = pkx1 + pkx2 dfz (pkx1 aligned to the product's fraction bits)
@@ -362,13 +362,13 @@ module tva_setup #(
   logic [LinW-1:0]         lin_d, lin_q;
   tva_setup_mul #(.AW(tva_cfg_pkg::Pkx3W), .AS(1), .BW(DfzW), .BS(1)) u_arg_mul (
     .a_i(Pkx3), .b_i(dfz_q), .p_o(arg_p));
-  tva_setup_quant #(.InW(ArgPW), .InS(1), .Drop(ArgPF - tva_cfg_pkg::ExpArgF), .OutW(ExpArgW), .OutS(1), .Sat(1))
-    u_arg_q (.in_i(arg_p), .out_o(arg_d));
+  tva_fx_quant #(.InW(ArgPW), .InF(ArgPF), .InS(1'b1), .OutW(ExpArgW), .OutF(tva_cfg_pkg::ExpArgF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_arg_q (.a_i(arg_p), .y_o(arg_d));
   tva_setup_mul #(.AW(tva_cfg_pkg::Pkx2W), .AS(1), .BW(DfzW), .BS(1)) u_lin_mul (
     .a_i(Pkx2), .b_i(dfz_q), .p_o(lin_p));
   assign lin_s = LinSW'(signed'(lin_p)) + (LinSW'(signed'(Pkx1)) <<< LinAl);
-  tva_setup_quant #(.InW(LinSW), .InS(1), .Drop(LinPF - LinF), .OutW(LinW), .OutS(0), .Sat(1)) u_lin_q (
-    .in_i(lin_s), .out_o(lin_d));
+  tva_fx_quant #(.InW(LinSW), .InF(LinPF), .InS(1'b1), .OutW(LinW), .OutF(LinF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_lin_q (
+    .a_i(lin_s), .y_o(lin_d));
   always_ff @(posedge clk_i) begin
     arg_q <= arg_d;
     lin_q <= lin_d;
@@ -379,7 +379,7 @@ module tva_setup #(
   logic [LinW-1:0]      lin_e;
   tva_fx_exp_small #(.InW(ExpArgW), .InF(tva_cfg_pkg::ExpArgF), .OutW(ExpSmallW), .OutF(tva_cfg_pkg::ExpSmallF))
     u_exp_small (.clk_i(clk_i), .x_i(arg_q), .y_o(e_w));
-  tva_setup_delay #(.W(LinW), .N(ExpLat)) u_lin_dly (.clk_i(clk_i), .d_i(lin_q), .q_o(lin_e));
+  tva_delay #(.W(LinW), .N(ExpLat)) u_lin_dly (.clk_i(clk_i), .d_i(lin_q), .q_o(lin_e));
 
   // ---- StH: h = lin exp(arg)
   localparam int HPW = LinW + ExpSmallW;
@@ -387,8 +387,8 @@ module tva_setup #(
   logic [HPW-1:0] h_p;
   logic [HW-1:0]  h_d, h_q;
   tva_setup_mul #(.AW(LinW), .AS(0), .BW(ExpSmallW), .BS(0)) u_h_mul (.a_i(lin_e), .b_i(e_w), .p_o(h_p));
-  tva_setup_quant #(.InW(HPW), .InS(0), .Drop(HPF - HF), .OutW(HW), .OutS(0), .Sat(1)) u_h_q (
-    .in_i(h_p), .out_o(h_d));
+  tva_fx_quant #(.InW(HPW), .InF(HPF), .InS(1'b0), .OutW(HW), .OutF(HF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_h_q (
+    .a_i(h_p), .y_o(h_d));
   always_ff @(posedge clk_i) h_q <= h_d;
 
   // ---- StCk: Ck = Fz h; coef = c1 + c2 (kappa + 1) (kappa + 1: one more bit, exact; c1 aligned
@@ -407,14 +407,14 @@ module tva_setup #(
   logic signed [CoefSW-1:0] coef_s;
   logic [CoefW-1:0]         coef_d, coef_q;
   tva_setup_mul #(.AW(FzW), .AS(0), .BW(HW), .BS(0)) u_ck_mul (.a_i(fz_ck), .b_i(h_q), .p_o(ck_p));
-  tva_setup_quant #(.InW(CkPW), .InS(0), .Drop(CkPF - CkF), .OutW(CkW), .OutS(0), .Sat(1)) u_ck_q (
-    .in_i(ck_p), .out_o(ck_d));
+  tva_fx_quant #(.InW(CkPW), .InF(CkPF), .InS(1'b0), .OutW(CkW), .OutF(CkF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_ck_q (
+    .a_i(ck_p), .y_o(ck_d));
   assign k1 = K1W'(signed'(kappa_ck)) + (K1W'(1) <<< KappaF);
   tva_setup_mul #(.AW(tva_cfg_pkg::ATsC2W), .AS(0), .BW(K1W), .BS(1)) u_c2_mul (
     .a_i(ATsC2), .b_i(k1), .p_o(c2_p));
   assign coef_s = CoefSW'(signed'(c2_p)) + (signed'(CoefSW'(ATsC1)) <<< C1Al);
-  tva_setup_quant #(.InW(CoefSW), .InS(1), .Drop(C2PF - CoefF), .OutW(CoefW), .OutS(0), .Sat(1)) u_coef_q (
-    .in_i(coef_s), .out_o(coef_d));
+  tva_fx_quant #(.InW(CoefSW), .InF(C2PF), .InS(1'b1), .OutW(CoefW), .OutF(CoefF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_coef_q (
+    .a_i(coef_s), .y_o(coef_d));
   always_ff @(posedge clk_i) begin
     ck_q <= ck_d;
     coef_q <= coef_d;
@@ -430,8 +430,8 @@ module tva_setup #(
     u_recip_h (.clk_i(clk_i), .x_i(h_q), .y_o(inv_h));
   tva_setup_mul #(.AW(MuW), .AS(0), .BW(InvHW), .BS(0)) u_kl_mul (
     .a_i(req_mu_q), .b_i(inv_h), .p_o(kl_p));
-  tva_setup_quant #(.InW(KlPW), .InS(0), .Drop(KlPF - tva_cfg_pkg::KlimF), .OutW(KlimW), .OutS(0), .Sat(1))
-    u_kl_q (.in_i(kl_p), .out_o(kl_d));
+  tva_fx_quant #(.InW(KlPW), .InF(KlPF), .InS(1'b0), .OutW(KlimW), .OutF(tva_cfg_pkg::KlimF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_kl_q (.a_i(kl_p), .y_o(kl_d));
 
   // ---- StP: coef Ck (exact); gain = (d/2) Ck, sign by wheel side
   localparam int PPW = CoefW + CkW;
@@ -444,8 +444,8 @@ module tva_setup #(
   tva_setup_mul #(.AW(CoefW), .AS(0), .BW(CkW), .BS(0)) u_p_mul (.a_i(coef_q), .b_i(ck_q), .p_o(p_d));
   tva_setup_mul #(.AW(tva_cfg_pkg::HalfTrackW), .AS(0), .BW(CkW), .BS(0)) u_gn_mul (
     .a_i(HalfTrack), .b_i(ck_q), .p_o(gn_p));
-  tva_setup_quant #(.InW(GnPW), .InS(0), .Drop(GnPF - tva_cfg_pkg::GainF), .OutW(GainW), .OutS(1), .Sat(1))
-    u_gn_q (.in_i(gn_p), .out_o(gn_d));
+  tva_fx_quant #(.InW(GnPW), .InF(GnPF), .InS(1'b0), .OutW(GainW), .OutF(tva_cfg_pkg::GainF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_gn_q (.a_i(gn_p), .y_o(gn_d));
   always_ff @(posedge clk_i) p_q <= p_d;
 
   // ---- StY: y = (coef Ck) / V
@@ -454,8 +454,8 @@ module tva_setup #(
   logic [YPW-1:0] y_p;
   logic [YW-1:0]  y_d, y_q;
   tva_setup_mul #(.AW(PPW), .AS(0), .BW(InvSpeedW), .BS(0)) u_y_mul (.a_i(p_q), .b_i(inv_v), .p_o(y_p));
-  tva_setup_quant #(.InW(YPW), .InS(0), .Drop(YPF - YF), .OutW(YW), .OutS(0), .Sat(1)) u_y_q (
-    .in_i(y_p), .out_o(y_d));
+  tva_fx_quant #(.InW(YPW), .InF(YPF), .InS(1'b0), .OutW(YW), .OutF(YF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_y_q (
+    .a_i(y_p), .y_o(y_d));
   always_ff @(posedge clk_i) y_q <= y_d;
 
   // ---- exp(-y) and 1/y (units from StY), aligned to StSer
@@ -466,11 +466,11 @@ module tva_setup #(
     u_exp_neg (.clk_i(clk_i), .x_i(y_q), .y_o(phi_w));
   tva_fx_recip #(.InW(YW), .InF(YF), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF))
     u_recip_y (.clk_i(clk_i), .x_i(y_q), .y_o(inv_y));
-  tva_setup_delay #(.W(PhiWideW), .N(GLat - ExpLat)) u_phi_dly (.clk_i(clk_i), .d_i(phi_w), .q_o(phi_a));
-  tva_setup_delay #(.W(InvYW), .N(GLat - RecLat)) u_inv_y_dly (.clk_i(clk_i), .d_i(inv_y), .q_o(inv_y_a));
+  tva_delay #(.W(PhiWideW), .N(GLat - ExpLat)) u_phi_dly (.clk_i(clk_i), .d_i(phi_w), .q_o(phi_a));
+  tva_delay #(.W(InvYW), .N(GLat - RecLat)) u_inv_y_dly (.clk_i(clk_i), .d_i(inv_y), .q_o(inv_y_a));
   // StPhiO: Phi = PhiT(exp(-y))
-  tva_setup_quant #(.InW(PhiWideW), .InS(0), .Drop(PhiWideF - tva_cfg_pkg::PhiF), .OutW(PhiW), .OutS(0), .Sat(1))
-    u_phi_q (.in_i(phi_w), .out_o(phi_d));
+  tva_fx_quant #(.InW(PhiWideW), .InF(PhiWideF), .InS(1'b0), .OutW(PhiW), .OutF(tva_cfg_pkg::PhiF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_phi_q (.a_i(phi_w), .y_o(phi_d));
 
   // ---- series branch: y < 2^SmallYLog2 <=> the bits of y from YLoW up are zero; there y equals
   // its low YLoW bits, so the series uses only those.
@@ -483,16 +483,16 @@ module tva_setup #(
   logic              small_q;
   logic [YLoW-1:0]   ylo_q;
   assign ys_y = {y_q[YW-1:YLoW] == '0, y_q[YLoW-1:0]};
-  tva_setup_delay #(.W(YLoW + 1), .N(GLat - 1)) u_ys_dly (.clk_i(clk_i), .d_i(ys_y), .q_o(ys_a));
+  tva_delay #(.W(YLoW + 1), .N(GLat - 1)) u_ys_dly (.clk_i(clk_i), .d_i(ys_y), .q_o(ys_a));
   // StSer: y2 = Y2T(y y) (RND, WRAP), y3 = Y3T(y2 y) (RND, WRAP)
   tva_setup_mul #(.AW(YLoW), .AS(0), .BW(YLoW), .BS(0)) u_y2_mul (
     .a_i(ys_a[YLoW-1:0]), .b_i(ys_a[YLoW-1:0]), .p_o(y2_p));
-  tva_setup_quant #(.InW(2 * YLoW), .InS(0), .Drop(2 * YF - Y2F), .OutW(Y2W), .OutS(0), .Sat(0)) u_y2_q (
-    .in_i(y2_p), .out_o(y2_d));
+  tva_fx_quant #(.InW(2 * YLoW), .InF(2 * YF), .InS(1'b0), .OutW(Y2W), .OutF(Y2F), .OutS(1'b0), .Round(1), .Sat(1'b0)) u_y2_q (
+    .a_i(y2_p), .y_o(y2_d));
   tva_setup_mul #(.AW(Y2W), .AS(0), .BW(YLoW), .BS(0)) u_y3_mul (
     .a_i(y2_d), .b_i(ys_a[YLoW-1:0]), .p_o(y3_p));
-  tva_setup_quant #(.InW(Y2W + YLoW), .InS(0), .Drop(Y2F + YF - Y3F), .OutW(Y3W), .OutS(0), .Sat(0)) u_y3_q (
-    .in_i(y3_p), .out_o(y3_d));
+  tva_fx_quant #(.InW(Y2W + YLoW), .InF(Y2F + YF), .InS(1'b0), .OutW(Y3W), .OutF(Y3F), .OutS(1'b0), .Round(1), .Sat(1'b0)) u_y3_q (
+    .a_i(y3_p), .y_o(y3_d));
   always_ff @(posedge clk_i) begin
     y2_q <= y2_d;
     y3_q <= y3_d;
@@ -527,12 +527,12 @@ module tva_setup #(
                - (signed'(SerSW'(ylo_q)) <<< (SerF - T1F))
                + (signed'(SerSW'(t2_p)) <<< (SerF - T2F))
                - (signed'(SerSW'(t3_p)) <<< (SerF - T3F));
-  tva_setup_quant #(.InW(SerSW), .InS(1), .Drop(SerF - GRatioF), .OutW(GRatioW), .OutS(0), .Sat(1)) u_gs_q (
-    .in_i(ser_s), .out_o(gs_d));
+  tva_fx_quant #(.InW(SerSW), .InF(SerF), .InS(1'b1), .OutW(GRatioW), .OutF(GRatioF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_gs_q (
+    .a_i(ser_s), .y_o(gs_d));
   assign omp = (OmpW'(1) <<< PhiWideF) - signed'(OmpW'(phi_a));
   tva_setup_mul #(.AW(OmpW), .AS(1), .BW(InvYW), .BS(0)) u_gr_mul (.a_i(omp), .b_i(inv_y_a), .p_o(gr_p));
-  tva_setup_quant #(.InW(GrPW), .InS(1), .Drop(GrPF - GRatioF), .OutW(GRatioW), .OutS(0), .Sat(1)) u_gr_q (
-    .in_i(gr_p), .out_o(gr_d));
+  tva_fx_quant #(.InW(GrPW), .InF(GrPF), .InS(1'b1), .OutW(GRatioW), .OutF(GRatioF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_gr_q (
+    .a_i(gr_p), .y_o(gr_d));
   always_ff @(posedge clk_i) g_q <= small_q ? gs_d : gr_d;
 
   // ---- StGamma: Gamma = b Ts g
@@ -541,8 +541,8 @@ module tva_setup #(
   logic [GmPW-1:0]   gm_p;
   logic [GammaW-1:0] gamma_d;
   tva_setup_mul #(.AW(BTsW), .AS(0), .BW(GRatioW), .BS(0)) u_gm_mul (.a_i(bts_q), .b_i(g_q), .p_o(gm_p));
-  tva_setup_quant #(.InW(GmPW), .InS(0), .Drop(GmPF - tva_cfg_pkg::GammaF), .OutW(GammaW), .OutS(0), .Sat(1))
-    u_gm_q (.in_i(gm_p), .out_o(gamma_d));
+  tva_fx_quant #(.InW(GmPW), .InF(GmPF), .InS(1'b0), .OutW(GammaW), .OutF(tva_cfg_pkg::GammaF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_gm_q (.a_i(gm_p), .y_o(gamma_d));
 
   // ---------------------------------------------------------------- response form
   // G chain: entry k of gch holds G_k of the wheel at stage StGamma + k (G_0 = Gamma; GmT =
@@ -558,8 +558,8 @@ module tva_setup #(
     assign phi_k = phi_o[w*PhiW +: PhiW];
     tva_setup_mul #(.AW(PhiW), .AS(0), .BW(GmW), .BS(0)) u_gk_mul (
       .a_i(phi_k), .b_i(gch_q[(k-1)*GmW +: GmW]), .p_o(gk_p));
-    tva_setup_quant #(.InW(GkPW), .InS(0), .Drop(PhiF + GmF - GmF), .OutW(GmW), .OutS(0), .Sat(1))
-      u_gk_q (.in_i(gk_p), .out_o(gch_d[k*GmW +: GmW]));
+    tva_fx_quant #(.InW(GkPW), .InF(PhiF + GmF), .InS(1'b0), .OutW(GmW), .OutF(GmF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+      u_gk_q (.a_i(gk_p), .y_o(gch_d[k*GmW +: GmW]));
   end
   always_ff @(posedge clk_i) gch_q <= gch_d;
 
@@ -572,8 +572,8 @@ module tva_setup #(
     assign w = wheel_at(cyc_q, CntW'(StM0 + m));
     tva_setup_mul #(.AW(GainW), .AS(1), .BW(GmW), .BS(0)) u_mm_mul (
       .a_i(gain_o[w*GainW +: GainW]), .b_i(gch_q[m*GmW +: GmW]), .p_o(mm_p));
-    tva_setup_quant #(.InW(MmPW), .InS(1), .Drop(GainF + GmF - MCoefF), .OutW(MCoefW), .OutS(1), .Sat(1))
-      u_mm_q (.in_i(mm_p), .out_o(mc_d[m*MCoefW +: MCoefW]));
+    tva_fx_quant #(.InW(MmPW), .InF(GainF + GmF), .InS(1'b1), .OutW(MCoefW), .OutF(MCoefF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+      u_mm_q (.a_i(mm_p), .y_o(mc_d[m*MCoefW +: MCoefW]));
   end
 
   // X chain: entry j of xch holds X_{j+1} of the wheel at stage StX0 + 1 + j.
@@ -583,8 +583,8 @@ module tva_setup #(
   logic [XAccW-1:0]          xs0;
   logic [Horizon*XAccW-1:0]  xch_d, xch_q;
   assign w_x0 = wheel_at(cyc_q, CntW'(StX0 + 1));
-  tva_setup_quant #(.InW(KappaW), .InS(1), .Drop(KappaF - XAccF), .OutW(XAccW), .OutS(1), .Sat(1))
-    u_xs0_q (.in_i(x0_o[w_x0*KappaW +: KappaW]), .out_o(xs0));
+  tva_fx_quant #(.InW(KappaW), .InF(KappaF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_xs0_q (.a_i(x0_o[w_x0*KappaW +: KappaW]), .y_o(xs0));
   for (genvar j = 0; j < Horizon; j++) begin : g_xj
     logic [WIdxW-1:0] w;
     logic [XAccW-1:0] x_prev;
@@ -597,8 +597,8 @@ module tva_setup #(
     end
     tva_setup_mul #(.AW(PhiW), .AS(0), .BW(XAccW), .BS(1)) u_xj_mul (
       .a_i(phi_o[w*PhiW +: PhiW]), .b_i(x_prev), .p_o(xj_p));
-    tva_setup_quant #(.InW(XjPW), .InS(1), .Drop(PhiF + XAccF - XAccF), .OutW(XAccW), .OutS(1), .Sat(1))
-      u_xj_q (.in_i(xj_p), .out_o(xch_d[j*XAccW +: XAccW]));
+    tva_fx_quant #(.InW(XjPW), .InF(PhiF + XAccF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+      u_xj_q (.a_i(xj_p), .y_o(xch_d[j*XAccW +: XAccW]));
   end
   always_ff @(posedge clk_i) xch_q <= xch_d;
 
@@ -615,8 +615,8 @@ module tva_setup #(
     tva_setup_mul #(.AW(GainW), .AS(1), .BW(XAccW), .BS(1)) u_gx_mul (
       .a_i(gain_o[w*GainW +: GainW]), .b_i(xch_q[j*XAccW +: XAccW]), .p_o(gx_p));
     assign acc_d = ((w == '0) ? '0 : acc_q) + MzXSumW'(signed'(gx_p));
-    tva_setup_quant #(.InW(MzXSumW), .InS(1), .Drop(MzXSumF - MzAccF), .OutW(MzAccW), .OutS(1), .Sat(1))
-      u_mzx_q (.in_i(acc_d), .out_o(mzx_d));
+    tva_fx_quant #(.InW(MzXSumW), .InF(MzXSumF), .InS(1'b1), .OutW(MzAccW), .OutF(MzAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+      u_mzx_q (.a_i(acc_d), .y_o(mzx_d));
     always_ff @(posedge clk_i) begin
       acc_q <= acc_d;
       if (writes(cyc_q, StX0 + 2 + j, Wheels - 1)) mzx_o[j*MzAccW +: MzAccW] <= mzx_d;

@@ -1,7 +1,7 @@
 // tva_setup_mul.sv - exact product of two fixed-point raw patterns (the ac_fixed rule: the
 // product of (AW, AS) and (BW, BS) has AW + BW bits and the sum of the fraction bits; it is
 // signed when either operand is). Combinational; the caller registers or narrows it
-// (tva_setup_quant).
+// (tva_fx_quant).
 `default_nettype none
 
 module tva_setup_mul #(

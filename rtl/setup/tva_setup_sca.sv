@@ -48,8 +48,8 @@ module tva_setup_sca #(
 
   tva_setup_mul #(.AW(MzRefW), .AS(1), .BW(tva_cfg_pkg::ScaGainW), .BS(0)) u_dd_mul (
     .a_i(mzref_i), .b_i(ScaGain), .p_o(dd_p));
-  tva_setup_quant #(.InW(DdPW), .InS(1), .Drop(DdPF - DiffF), .OutW(DiffW), .OutS(1), .Sat(1)) u_dd_q (
-    .in_i(dd_p), .out_o(dd_d));
+  tva_fx_quant #(.InW(DdPW), .InF(DdPF), .InS(1'b1), .OutW(DiffW), .OutF(DiffF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_dd_q (
+    .a_i(dd_p), .y_o(dd_d));
 
   always_ff @(posedge clk_i) begin
     dd_q  <= dd_d;
@@ -71,13 +71,13 @@ module tva_setup_sca #(
 
   assign neg = dd_q[DiffW-1];
   assign dd_neg = -(DiffNW'(signed'(dd_q)));
-  tva_setup_quant #(.InW(DiffNW), .InS(1), .Drop(0), .OutW(DiffW), .OutS(1), .Sat(1)) u_mag_neg (
-    .in_i(dd_neg), .out_o(mag_neg));
+  tva_fx_quant #(.InW(DiffNW), .InF(0), .InS(1'b1), .OutW(DiffW), .OutF(0), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_mag_neg (
+    .a_i(dd_neg), .y_o(mag_neg));
   assign mag_d = neg ? mag_neg : dd_q;
   assign com_abs = signed'(com_q) < 0 ? -signed'(com_q) : signed'(com_q);
   assign room = (RoomW'(signed'(TeMax)) <<< (ComF - TorqueF)) - RoomW'(com_abs);
-  tva_setup_quant #(.InW(RoomW), .InS(1), .Drop(ComF - DiffF), .OutW(DiffW), .OutS(1), .Sat(1)) u_room_q (
-    .in_i(room), .out_o(room_d));
+  tva_fx_quant #(.InW(RoomW), .InF(ComF), .InS(1'b1), .OutW(DiffW), .OutF(DiffF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_room_q (
+    .a_i(room), .y_o(room_d));
   assign mag = (CmpW'(signed'(mag_d)) < (CmpW'(room) <<< (DiffF - ComF))) ? mag_d : room_d;
   assign t_up = (SumW'(signed'(com_q)) <<< (SumF - ComF)) + (SumW'(signed'(mag)) <<< (SumF - DiffF));
   assign t_dn = (SumW'(signed'(com_q)) <<< (SumF - ComF)) - (SumW'(signed'(mag)) <<< (SumF - DiffF));
@@ -90,8 +90,8 @@ module tva_setup_sca #(
     logic [TorqueW-1:0]      t_rnd;
     assign up = RightWheels[i] != neg;
     assign t = up ? t_up : t_dn;
-    tva_setup_quant #(.InW(SumW), .InS(1), .Drop(SumF - TorqueF), .OutW(TorqueW), .OutS(1), .Sat(1)) u_t_q (
-      .in_i(t), .out_o(t_rnd));
+    tva_fx_quant #(.InW(SumW), .InF(SumF), .InS(1'b1), .OutW(TorqueW), .OutF(TorqueF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_t_q (
+      .a_i(t), .y_o(t_rnd));
     assign sca_d[i*TorqueW +: TorqueW] = (t > te_sum) ? TeMax
                                        : ((t < -te_sum) ? TorqueW'(-signed'(TeMax)) : t_rnd);
   end

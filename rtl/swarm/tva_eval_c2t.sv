@@ -54,15 +54,15 @@ module tva_eval_c2t (
   assign s_fl = (SW'(q) <<< (SF - QF)) + (SW'(h_fl) <<< (SF - HF));
   assign s_fr = (SW'(q) <<< (SF - QF)) + (SW'(h_fr) <<< (SF - HF));
   assign s_rl = (SW'(q) <<< (SF - QF)) + (SW'(h_rl) <<< (SF - HF));
-  tva_eval_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
+  tva_fx_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_fl (.a_i(s_fl), .y_o(raw_fl));
-  tva_eval_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
+  tva_fx_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_fr (.a_i(s_fr), .y_o(raw_fr));
-  tva_eval_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
+  tva_fx_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_rl (.a_i(s_rl), .y_o(raw_rl));
   assign s_rr = (RrW'($signed(ttc_i)) <<< (RrF - TotalF))
               - (((RrW'($signed(raw_fl)) + RrW'($signed(raw_fr))) + RrW'($signed(raw_rl))) <<< (RrF - RawF));
-  tva_eval_quant #(.InW(RrW), .InF(RrF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
+  tva_fx_quant #(.InW(RrW), .InF(RrF), .InS(1'b1), .OutW(RawW), .OutF(RawF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_rr (.a_i(s_rr), .y_o(raw_rr));
   assign raw = {raw_rr, raw_rl, raw_fr, raw_fl};
 
@@ -74,7 +74,7 @@ module tva_eval_c2t (
     logic signed [CW-1:0] r_a;
     logic [TorqueW-1:0] r_t, t_c;
     assign r_a = CW'($signed(raw[i*RawW +: RawW])) <<< (CF - RawF);
-    tva_eval_quant #(.InW(RawW), .InF(RawF), .InS(1'b1), .OutW(TorqueW), .OutF(TorqueF),
+    tva_fx_quant #(.InW(RawW), .InF(RawF), .InS(1'b1), .OutW(TorqueW), .OutF(TorqueF),
                      .OutS(1'b1), .Round(1), .Sat(1'b1)) u_q_t (.a_i(raw[i*RawW +: RawW]), .y_o(r_t));
     always_comb begin
       if (r_a > te_a) begin

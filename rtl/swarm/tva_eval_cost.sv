@@ -123,8 +123,8 @@ module tva_eval_cost (
       end
     end
   end
-  tva_eval_delay #(.W(SumU2W), .N(4)) u_dly_su2 (.clk_i, .d_i(su2_d), .q_o(su2_q));
-  tva_eval_delay #(.W(SumDu2W), .N(4)) u_dly_sdu2 (.clk_i, .d_i(sdu2_d), .q_o(sdu2_q));
+  tva_delay #(.W(SumU2W), .N(4)) u_dly_su2 (.clk_i, .d_i(su2_d), .q_o(su2_q));
+  tva_delay #(.W(SumDu2W), .N(4)) u_dly_sdu2 (.clk_i, .d_i(sdu2_d), .q_o(sdu2_q));
 
   // ---- products of the response form: gu at [((Tri(j) + l)*Wheels + i)*GuW] = G_{j-l,i} u_{l,i},
   //      mu at [((Tri(j) + l)*Wheels + i)*MuW] = M_{j-l,i} u_{l,i}
@@ -201,18 +201,18 @@ module tva_eval_cost (
       assign up = xa - ka;
       assign lo = xa + ka;
       assign sel = (lo < 0) ? lo : up;
-      tva_eval_quant #(.InW(DzW), .InF(DzF), .InS(1'b1), .OutW(SlipW), .OutF(SlipF), .OutS(1'b1),
+      tva_fx_quant #(.InW(DzW), .InF(DzF), .InS(1'b1), .OutW(SlipW), .OutF(SlipF), .OutS(1'b1),
                        .Round(1), .Sat(1'b1)) u_q_d (.a_i(sel), .y_o(dq));
       assign dz_d[(j*Wheels + i)*SlipW +: SlipW] = ((lo < 0) || (up > 0)) ? dq : '0;
     end
     logic signed [EW-1:0] e_full;
     assign e_full = (EW'($signed(mzr_i)) <<< (EF - MzF))
                   - (EW'($signed(mz_q[j*MzSumW +: MzSumW])) <<< (EF - MzAccF));
-    tva_eval_quant #(.InW(EW), .InF(EF), .InS(1'b1), .OutW(ErrW), .OutF(ErrF), .OutS(1'b1),
+    tva_fx_quant #(.InW(EW), .InF(EF), .InS(1'b1), .OutW(ErrW), .OutF(ErrF), .OutS(1'b1),
                      .Round(1), .Sat(1'b1)) u_q_err (.a_i(e_full), .y_o(err_d[j*ErrW +: ErrW]));
   end
   for (genvar i = 0; i < Wheels; i++) begin : g_x3
-    tva_eval_quant #(.InW(XSumW), .InF(XAccF), .InS(1'b1), .OutW(XTermW), .OutF(XTermF), .OutS(1'b1),
+    tva_fx_quant #(.InW(XSumW), .InF(XAccF), .InS(1'b1), .OutW(XTermW), .OutF(XTermF), .OutS(1'b1),
                      .Round(1), .Sat(1'b1))
       u_q_x3 (.a_i(x_q[((H-1)*Wheels + i)*XSumW +: XSumW]), .y_o(x3_d[i*XTermW +: XTermW]));
   end
@@ -285,28 +285,28 @@ module tva_eval_cost (
   assign jb_full = $signed({1'b0, tva_cfg_pkg::WTermRRaw}) * tr_q;
 
   logic [CostW-1:0] j_track, j_energy, j_rate, j_slip, j_front, j_rear, j_term, j_total;
-  tva_eval_quant #(.InW(JtW), .InF(JtF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
+  tva_fx_quant #(.InW(JtW), .InF(JtF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
                    .Round(0), .Sat(1'b1)) u_q_jt (.a_i(jt_full), .y_o(j_track));
-  tva_eval_quant #(.InW(JeW), .InF(JeF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
+  tva_fx_quant #(.InW(JeW), .InF(JeF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
                    .Round(0), .Sat(1'b1)) u_q_je (.a_i(je_full), .y_o(j_energy));
-  tva_eval_quant #(.InW(JrW), .InF(JrF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
+  tva_fx_quant #(.InW(JrW), .InF(JrF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
                    .Round(0), .Sat(1'b1)) u_q_jr (.a_i(jr_full), .y_o(j_rate));
-  tva_eval_quant #(.InW(JsW), .InF(JsF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
+  tva_fx_quant #(.InW(JsW), .InF(JsF), .InS(1'b0), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
                    .Round(0), .Sat(1'b1)) u_q_js (.a_i(js_full), .y_o(j_slip));
-  tva_eval_quant #(.InW(JfW), .InF(JfF), .InS(1'b1), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
+  tva_fx_quant #(.InW(JfW), .InF(JfF), .InS(1'b1), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
                    .Round(0), .Sat(1'b1)) u_q_jf (.a_i(jf_full), .y_o(j_front));
-  tva_eval_quant #(.InW(JbW), .InF(JbF), .InS(1'b1), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
+  tva_fx_quant #(.InW(JbW), .InF(JbF), .InS(1'b1), .OutW(CostW), .OutF(CostF), .OutS(1'b0),
                    .Round(0), .Sat(1'b1)) u_q_jb (.a_i(jb_full), .y_o(j_rear));
   // j_term = CostT(CostT(front) + CostT(rear))
   logic [CostW:0] term_sum;
   assign term_sum = (CostW + 1)'(j_front) + (CostW + 1)'(j_rear);
-  tva_eval_quant #(.InW(CostW + 1), .InF(CostF), .InS(1'b0), .OutW(CostW), .OutF(CostF),
+  tva_fx_quant #(.InW(CostW + 1), .InF(CostF), .InS(1'b0), .OutW(CostW), .OutF(CostF),
                    .OutS(1'b0), .Round(0), .Sat(1'b1)) u_q_term (.a_i(term_sum), .y_o(j_term));
   // balanced tree (j_track + j_energy) + (j_rate + (j_slip + j_term)), saturating into CostT
   logic [CostW+2:0] total;
   assign total = ((CostW + 3)'(j_track) + (CostW + 3)'(j_energy))
                + ((CostW + 3)'(j_rate) + ((CostW + 3)'(j_slip) + (CostW + 3)'(j_term)));
-  tva_eval_quant #(.InW(CostW + 3), .InF(CostF), .InS(1'b0), .OutW(CostW), .OutF(CostF),
+  tva_fx_quant #(.InW(CostW + 3), .InF(CostF), .InS(1'b0), .OutW(CostW), .OutF(CostF),
                    .OutS(1'b0), .Round(0), .Sat(1'b1)) u_q_total (.a_i(total), .y_o(j_total));
   always_ff @(posedge clk_i) cost_o <= j_total;
 endmodule

@@ -70,9 +70,9 @@ module tva_eval_move (
   assign r2 = word_i[RandW-1:0];
   assign c1r1_full = AccelW'(tva_cfg_pkg::C1Raw) * r1;
   assign c2r2_full = AccelW'(tva_cfg_pkg::C2Raw) * r2;
-  tva_eval_quant #(.InW(CrW), .InF(CrF), .InS(1'b0), .OutW(AccelW), .OutF(AccelF), .OutS(1'b0),
+  tva_fx_quant #(.InW(CrW), .InF(CrF), .InS(1'b0), .OutW(AccelW), .OutF(AccelF), .OutS(1'b0),
                    .Round(1), .Sat(1'b1)) u_q_c1r1 (.a_i(c1r1_full), .y_o(c1r1_d));
-  tva_eval_quant #(.InW(CrW), .InF(CrF), .InS(1'b0), .OutW(AccelW), .OutF(AccelF), .OutS(1'b0),
+  tva_fx_quant #(.InW(CrW), .InF(CrF), .InS(1'b0), .OutW(AccelW), .OutF(AccelF), .OutS(1'b0),
                    .Round(1), .Sat(1'b1)) u_q_c2r2 (.a_i(c2r2_full), .y_o(c2r2_d));
   assign iv_d = $signed({1'b0, tva_cfg_pkg::InertiaRaw}) * $signed(v_i);
   assign db_d = DxW'($signed(xb_i)) - DxW'($signed(x_i));
@@ -81,7 +81,7 @@ module tva_eval_move (
   assign ru = Range * r1;
   assign ini_sum = (IniW'($signed(tva_cfg_pkg::PosLoRaw)) <<< (IniF - PosF))
                  + ($signed(IniW'(ru)) <<< (IniF - RuF));
-  tva_eval_quant #(.InW(IniW), .InF(IniF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
+  tva_fx_quant #(.InW(IniW), .InF(IniF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_ini (.a_i(ini_sum), .y_o(xini_d));
 
   always_ff @(posedge clk_i) begin
@@ -108,7 +108,7 @@ module tva_eval_move (
   assign vn = (VnW'(iv_q) <<< (VnF - IvF)) + (VnW'(pb) <<< (VnF - PF)) + (VnW'(pg) <<< (VnF - PF));
   assign vmax_a = VnW'($signed(tva_cfg_pkg::VmaxRaw)) <<< (VnF - VelF);
   assign nvmax_a = -vmax_a;
-  tva_eval_quant #(.InW(VnW), .InF(VnF), .InS(1'b1), .OutW(VelW), .OutF(VelF), .OutS(1'b1),
+  tva_fx_quant #(.InW(VnW), .InF(VnF), .InS(1'b1), .OutW(VelW), .OutF(VelF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_vn (.a_i(vn), .y_o(vq));
   always_comb begin
     if (vn > vmax_a) begin
@@ -123,7 +123,7 @@ module tva_eval_move (
   assign xn = (XnW'($signed(x1_q)) <<< (XnF - PosF)) + (XnW'($signed(vc)) <<< (XnF - VelF));
   assign hi_a = XnW'($signed(tva_cfg_pkg::PosHiRaw)) <<< (XnF - PosF);
   assign lo_a = XnW'($signed(tva_cfg_pkg::PosLoRaw)) <<< (XnF - PosF);
-  tva_eval_quant #(.InW(XnW), .InF(XnF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
+  tva_fx_quant #(.InW(XnW), .InF(XnF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_xn (.a_i(xn), .y_o(xq));
   always_comb begin
     if (xn > hi_a) begin

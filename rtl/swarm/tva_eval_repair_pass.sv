@@ -48,7 +48,7 @@ module tva_eval_repair_pass (
   assign sum = (SumW'($signed(t_i[0*TorqueW +: TorqueW])) + SumW'($signed(t_i[1*TorqueW +: TorqueW])))
              + (SumW'($signed(t_i[2*TorqueW +: TorqueW])) + SumW'($signed(t_i[3*TorqueW +: TorqueW])));
   assign res = (ResW'($signed(ttc_i)) <<< (ResF - TotalF)) - (ResW'(sum) <<< (ResF - TorqueF));
-  tva_eval_quant #(.InW(ResW), .InF(ResF), .InS(1'b1), .OutW(RW), .OutF(RF), .OutS(1'b1),
+  tva_fx_quant #(.InW(ResW), .InF(ResF), .InS(1'b1), .OutW(RW), .OutF(RF), .OutS(1'b1),
                    .Round(0), .Sat(1'b0)) u_q_r (.a_i(res), .y_o(r));
   logic r_pos, r_neg;
   assign r_neg = r[RW-1];
@@ -82,7 +82,7 @@ module tva_eval_repair_pass (
   logic signed [PW-1:0] prod;
   logic [DW-1:0] delta;
   assign prod = $signed(r) * $signed({1'b0, recip});
-  tva_eval_quant #(.InW(PW), .InF(PF), .InS(1'b1), .OutW(DW), .OutF(DF), .OutS(1'b1),
+  tva_fx_quant #(.InW(PW), .InF(PF), .InS(1'b1), .OutW(DW), .OutF(DF), .OutS(1'b1),
                    .Round(2), .Sat(1'b1)) u_q_delta (.a_i(prod), .y_o(delta));
   logic [CntW-1:0] nm1;
   logic signed [MW-1:0] dn;
@@ -97,9 +97,9 @@ module tva_eval_repair_pass (
     end
   end
   assign fi = (FiW'($signed(r)) <<< (FiF - RF)) - (FiW'(dn) <<< (FiF - MF));
-  tva_eval_quant #(.InW(FiW), .InF(FiF), .InS(1'b1), .OutW(RW), .OutF(RF), .OutS(1'b1),
+  tva_fx_quant #(.InW(FiW), .InF(FiF), .InS(1'b1), .OutW(RW), .OutF(RF), .OutS(1'b1),
                    .Round(0), .Sat(1'b0)) u_q_first (.a_i(fi), .y_o(first));
-  tva_eval_quant #(.InW(DW), .InF(DF), .InS(1'b1), .OutW(RW), .OutF(RF), .OutS(1'b1),
+  tva_fx_quant #(.InW(DW), .InF(DF), .InS(1'b1), .OutW(RW), .OutF(RF), .OutS(1'b1),
                    .Round(0), .Sat(1'b0)) u_q_delta_r (.a_i(delta), .y_o(delta_r));
 
   // ---- move the free wheels
@@ -121,7 +121,7 @@ module tva_eval_repair_pass (
     assign nt = (StW'($signed(t_i[i*TorqueW +: TorqueW])) <<< (StF - TorqueF))
               + (StW'($signed(share)) <<< (StF - RF));
     assign nt_a = CW'(nt) <<< (CF - StF);
-    tva_eval_quant #(.InW(StW), .InF(StF), .InS(1'b1), .OutW(TorqueW), .OutF(TorqueF),
+    tva_fx_quant #(.InW(StW), .InF(StF), .InS(1'b1), .OutW(TorqueW), .OutF(TorqueF),
                      .OutS(1'b1), .Round(1), .Sat(1'b1)) u_q_nt (.a_i(nt), .y_o(nt_t));
     always_comb begin
       if (!free[i]) begin

@@ -23,11 +23,11 @@ module tva_eval_t2c (
   assign sa = (fr - fl) + (rr - rl);
   assign sb = (fl + fr) - (rl + rr);
   assign sc = (fr - fl) + (rl - rr);
-  tva_eval_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
+  tva_fx_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_a (.a_i(sa), .y_o(a_o));
-  tva_eval_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
+  tva_fx_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_b (.a_i(sb), .y_o(b_o));
-  tva_eval_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
+  tva_fx_quant #(.InW(SW), .InF(SF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
                    .Round(1), .Sat(1'b1)) u_q_c (.a_i(sc), .y_o(c_o));
 endmodule
 

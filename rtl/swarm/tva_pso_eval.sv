@@ -86,7 +86,7 @@ module tva_pso_eval (
     end
   end
   assign out_valid_o = valid_q[Stages-1];
-  tva_eval_delay #(.W(IdxW), .N(Stages)) u_dly_idx (.clk_i, .d_i(in_idx_i), .q_o(out_idx_o));
+  tva_delay #(.W(IdxW), .N(Stages)) u_dly_idx (.clk_i, .d_i(in_idx_i), .q_o(out_idx_o));
 
   // ---------------------------------------------------------------- stages 1-2: move
   logic [Dims*PosW-1:0] xm;
@@ -104,7 +104,7 @@ module tva_pso_eval (
       .v_o    (vm[d*VelW +: VelW])
     );
   end
-  tva_eval_delay #(.W(Dims*VelW), .N(Stages - MoveStages)) u_dly_v (.clk_i, .d_i(vm), .q_o(v_o));
+  tva_delay #(.W(Dims*VelW), .N(Stages - MoveStages)) u_dly_v (.clk_i, .d_i(vm), .q_o(v_o));
 
   // ---------------------------------------------------------------- stage 3: coords -> torques
   // plan_q[p*PlanW +: PlanW]: the plan after the box clamp (p = 0) and after repair pass p
@@ -152,8 +152,8 @@ module tva_pso_eval (
       .c_o (xw[(3*j + 2)*PosW +: PosW])
     );
   end
-  tva_eval_delay #(.W(Dims*PosW), .N(CostStages)) u_dly_x (.clk_i, .d_i(xw), .q_o(x_o));
-  tva_eval_delay #(.W(PlanW), .N(CostStages)) u_dly_u (.clk_i, .d_i(plan_rep), .q_o(u_o));
+  tva_delay #(.W(Dims*PosW), .N(CostStages)) u_dly_x (.clk_i, .d_i(xw), .q_o(x_o));
+  tva_delay #(.W(PlanW), .N(CostStages)) u_dly_u (.clk_i, .d_i(plan_rep), .q_o(u_o));
 endmodule
 
 `default_nettype wire

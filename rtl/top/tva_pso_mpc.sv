@@ -102,7 +102,7 @@ module tva_pso_mpc (
   );
 
   // ---- random lanes
-  logic [tva_cfg_pkg::Dims*32-1:0] words;
+  logic [tva_cfg_pkg::Dims*tva_cfg_pkg::EvalWordW-1:0] words;
   logic rand_next;
   tva_rng_bank u_rng (
     .clk_i, .rst_ni,

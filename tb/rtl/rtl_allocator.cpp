@@ -15,16 +15,6 @@ namespace {
 
 using C = hls::FxConfig;
 
-template <class T>
-std::uint64_t raw_bits(const T& x) {
-  return x.template slc<T::width>(0).to_uint64();
-}
-template <class T>
-T from_bits(std::uint64_t b) {
-  T t;
-  t.set_slc(0, ac_int<T::width, false>(b));
-  return t;
-}
 
 // No solve may take longer than this many clocks without a response (a hang, not a slow solve:
 // the cycle model fixes the count).
@@ -58,14 +48,14 @@ void RtlAllocator::reset() {
 hls::FxResponse RtlAllocator::solve(const hls::FxRequest& q) {
   auto& s = impl_->sim;
   for (int i = 0; i < kWheels; ++i) {
-    set_bits(s->kappa_i, i * C::KappaT::width, C::KappaT::width, raw_bits(q.kappa[i]));
-    set_bits(s->fz_i, i * C::FzT::width, C::FzT::width, raw_bits(q.fz[i]));
-    set_bits(s->tprev_i, i * C::TorqueT::width, C::TorqueT::width, raw_bits(q.t_prev[i]));
+    set_bits(s->kappa_i, i * C::KappaT::width, C::KappaT::width, hls::to_raw(q.kappa[i]));
+    set_bits(s->fz_i, i * C::FzT::width, C::FzT::width, hls::to_raw(q.fz[i]));
+    set_bits(s->tprev_i, i * C::TorqueT::width, C::TorqueT::width, hls::to_raw(q.t_prev[i]));
   }
-  s->mu_i = static_cast<std::remove_reference_t<decltype(s->mu_i)>>(raw_bits(q.mu));
-  s->v_i = static_cast<std::remove_reference_t<decltype(s->v_i)>>(raw_bits(q.v));
-  s->mzref_i = static_cast<std::remove_reference_t<decltype(s->mzref_i)>>(raw_bits(q.mz_ref));
-  s->tt_i = static_cast<std::remove_reference_t<decltype(s->tt_i)>>(raw_bits(q.tt));
+  s->mu_i = static_cast<std::remove_reference_t<decltype(s->mu_i)>>(hls::to_raw(q.mu));
+  s->v_i = static_cast<std::remove_reference_t<decltype(s->v_i)>>(hls::to_raw(q.v));
+  s->mzref_i = static_cast<std::remove_reference_t<decltype(s->mzref_i)>>(hls::to_raw(q.mz_ref));
+  s->tt_i = static_cast<std::remove_reference_t<decltype(s->tt_i)>>(hls::to_raw(q.tt));
   if (!s->req_ready_o) throw std::logic_error("mpc_rtl_core: the top is busy between solves");
   s->req_valid_i = 1;
   trace_.clear();
@@ -87,7 +77,7 @@ hls::FxResponse RtlAllocator::solve(const hls::FxRequest& q) {
   ++solves_;
   hls::FxResponse out;
   for (int i = 0; i < kWheels; ++i)
-    out.tc[i] = from_bits<C::TorqueT>(bits_of(s->tc_o, i * C::TorqueT::width, C::TorqueT::width));
+    out.tc[i] = hls::from_raw<C::TorqueT>(static_cast<long long>(bits_of(s->tc_o, i * C::TorqueT::width, C::TorqueT::width)));
   out.status = static_cast<unsigned>(s->status_o);
   return out;
 }

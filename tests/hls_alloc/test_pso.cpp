@@ -13,6 +13,7 @@
 #include "alloc/mpc_allocators.hpp"
 #include "alloc/quality.hpp"
 #include "closed_loop.hpp"
+#include "report.hpp"
 #include "scenario.hpp"
 
 namespace {
@@ -64,14 +65,9 @@ void run_sequence(const std::vector<AllocRequest>& reqs, std::vector<double>& ga
   }
 }
 
+// The requests of a closed-loop run of `scenario` with mpc_golden, in order.
 std::vector<AllocRequest> closed_loop_requests(const char* scenario) {
-  const VehicleParams p{};
-  auto alloc = make_allocator("mpc_golden", p);
-  LoopOptions opt;
-  opt.record_requests = true;
-  ClosedLoop loop(scenario_by_name(scenario), *alloc, p, ControlParams{}, opt);
-  loop.run();
-  return loop.requests();
+  return run_one(scenario_by_name(scenario), "mpc_golden", PsoConfig{}, ControlParams{}, true).requests;
 }
 
 TEST(FxPso, CostGapToGoldenPso) {

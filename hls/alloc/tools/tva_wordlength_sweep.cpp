@@ -28,7 +28,7 @@
 #include "alloc/request_io.hpp"
 #include "apps/cli.hpp"
 #include "apps/common_opts.hpp"
-#include "closed_loop.hpp"
+#include "report.hpp"
 #include "scenario.hpp"
 
 namespace tva {
@@ -168,17 +168,12 @@ std::vector<AllocRequest> slip_limited_requests(std::size_t n, std::uint64_t see
 }
 
 std::vector<std::vector<AllocRequest>> default_requests(bool quiet) {
-  const VehicleParams p{};
   std::vector<std::vector<AllocRequest>> seqs;
   seqs.push_back(slip_limited_requests(kDefaultSlipLimited, 2015));
   for (const char* sc : kDefaultScenarios) {
     if (!quiet) std::fprintf(stderr, "[record] %s with mpc_golden\n", sc);
-    auto alloc = make_allocator("mpc_golden", p);
-    LoopOptions opt;
-    opt.record_requests = true;
-    ClosedLoop loop(scenario_by_name(sc), *alloc, p, ControlParams{}, opt);
-    loop.run();
-    std::vector<AllocRequest> r = loop.requests();
+    std::vector<AllocRequest> r =
+        run_one(scenario_by_name(sc), "mpc_golden", PsoConfig{}, ControlParams{}, true).requests;
     if (r.size() > kDefaultPerScenario) r.resize(kDefaultPerScenario);
     seqs.push_back(std::move(r));
   }

@@ -25,17 +25,10 @@ namespace tva::rtl::arith {
 
 using Raw = std::uint64_t;
 
-// Raw pattern of an ac_fixed value (its W low bits).
-template <class T>
-Raw raw_of(const T& v) {
-  return static_cast<Raw>(v.template slc<T::width>(0).to_uint64()) &
-         ((T::width == 64) ? ~0ull : ((1ull << T::width) - 1));
-}
-
 // y = f(x) on raw patterns: the C++ function the unit implements.
 template <class In, class Out, class F>
 auto raw_fn(F f) {
-  return [f](Raw x) { return raw_of<Out>(f(hls::from_raw<In>(static_cast<long long>(x)))); };
+  return [f](Raw x) { return hls::to_raw<Out>(f(hls::from_raw<In>(static_cast<long long>(x)))); };
 }
 
 // Streams `inputs` into the model (x_i driven before edge k = inputs[k]) and compares y_o after

@@ -31,15 +31,6 @@ using tva::rtl::bits_of;
 using tva::rtl::set_bits;
 using tva::rtl::sext;
 
-template <class T>
-std::uint64_t raw_of(const T& x) {
-  const std::uint64_t m = T::width == 64 ? ~0ull : ((1ull << T::width) - 1);
-  return static_cast<std::uint64_t>(x.template slc<T::width>(0).to_int64()) & m;
-}
-template <class T>
-T from_bits(std::uint64_t b) {
-  return from_raw<T>(static_cast<long long>(b));
-}
 
 // A field of the model as raw patterns, for the comparison and the message.
 struct Field {
@@ -60,7 +51,7 @@ std::string describe(const FxRequest& r) {
                         r.v.to_double(), r.mz_ref.to_double(), r.tt.to_double());
   for (int i = 0; i < kWheels; ++i) {
     n += std::snprintf(buf + n, sizeof buf - n, " | w%d kappa %.6f (0x%llx) fz %.4f t_prev %.4f", i,
-                       r.kappa[i].to_double(), static_cast<unsigned long long>(raw_of(r.kappa[i])),
+                       r.kappa[i].to_double(), static_cast<unsigned long long>(to_raw(r.kappa[i])),
                        r.fz[i].to_double(), r.t_prev[i].to_double());
   }
   return std::string(buf, static_cast<std::size_t>(n));
@@ -76,14 +67,14 @@ class SetupBench {
   // Drives the request fields (they are sampled only at an accepted start).
   void drive(const FxRequest& r) {
     for (int i = 0; i < kWheels; ++i) {
-      set_bits(sim_->kappa_i, i * Cfg::KappaT::width, Cfg::KappaT::width, raw_of(r.kappa[i]));
-      set_bits(sim_->fz_i, i * Cfg::FzT::width, Cfg::FzT::width, raw_of(r.fz[i]));
-      set_bits(sim_->tprev_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, raw_of(r.t_prev[i]));
+      set_bits(sim_->kappa_i, i * Cfg::KappaT::width, Cfg::KappaT::width, to_raw(r.kappa[i]));
+      set_bits(sim_->fz_i, i * Cfg::FzT::width, Cfg::FzT::width, to_raw(r.fz[i]));
+      set_bits(sim_->tprev_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, to_raw(r.t_prev[i]));
     }
-    set_bits(sim_->mu_i, 0, Cfg::MuT::width, raw_of(r.mu));
-    set_bits(sim_->v_i, 0, Cfg::SpeedT::width, raw_of(r.v));
-    set_bits(sim_->mzref_i, 0, Cfg::MzRefT::width, raw_of(r.mz_ref));
-    set_bits(sim_->tt_i, 0, Cfg::TotalT::width, raw_of(r.tt));
+    set_bits(sim_->mu_i, 0, Cfg::MuT::width, to_raw(r.mu));
+    set_bits(sim_->v_i, 0, Cfg::SpeedT::width, to_raw(r.v));
+    set_bits(sim_->mzref_i, 0, Cfg::MzRefT::width, to_raw(r.mz_ref));
+    set_bits(sim_->tt_i, 0, Cfg::TotalT::width, to_raw(r.tt));
   }
 
   // Compares every output field with m; on the first difference reports it and returns false.
@@ -100,20 +91,20 @@ class SetupBench {
                     << w * f.lsb << ")\n  " << describe(r);
     };
     for (int i = 0; i < kWheels; ++i) {
-      check(field<Cfg::PhiT>("phi"), i, bits_of(sim_->phi_o, i * Cfg::PhiT::width, Cfg::PhiT::width), raw_of(m.phi[i]));
+      check(field<Cfg::PhiT>("phi"), i, bits_of(sim_->phi_o, i * Cfg::PhiT::width, Cfg::PhiT::width), to_raw(m.phi[i]));
       check(field<Cfg::GammaT>("gamma"), i, bits_of(sim_->gamma_o, i * Cfg::GammaT::width, Cfg::GammaT::width),
-            raw_of(m.gamma[i]));
+            to_raw(m.gamma[i]));
       check(field<Cfg::GainT>("gain"), i, bits_of(sim_->gain_o, i * Cfg::GainT::width, Cfg::GainT::width),
-            raw_of(m.gain[i]));
+            to_raw(m.gain[i]));
       check(field<Cfg::KlimT>("klim"), i, bits_of(sim_->klim_o, i * Cfg::KlimT::width, Cfg::KlimT::width),
-            raw_of(m.klim[i]));
+            to_raw(m.klim[i]));
       check(field<Cfg::KappaT>("x0"), i, bits_of(sim_->x0_o, i * Cfg::KappaT::width, Cfg::KappaT::width),
-            raw_of(m.x0[i]));
-      check(field<Cfg::CkT>("ck"), i, bits_of(sim_->ck_o, i * Cfg::CkT::width, Cfg::CkT::width), raw_of(m.ck[i]));
+            to_raw(m.x0[i]));
+      check(field<Cfg::CkT>("ck"), i, bits_of(sim_->ck_o, i * Cfg::CkT::width, Cfg::CkT::width), to_raw(m.ck[i]));
       check(field<Cfg::TorqueT>("t_prev"), i, bits_of(sim_->tprev_o, i * Cfg::TorqueT::width, Cfg::TorqueT::width),
-            raw_of(m.t_prev[i]));
+            to_raw(m.t_prev[i]));
       check(field<Cfg::TorqueT>("sca"), i, bits_of(sim_->sca_o, i * Cfg::TorqueT::width, Cfg::TorqueT::width),
-            raw_of(m.sca[i]));
+            to_raw(m.sca[i]));
     }
     // Response form, step-major: element (k, i) of a [steps][wheels] field at (k * kWheels + i).
     for (int k = 0; k < kHorizon; ++k) {
@@ -123,19 +114,19 @@ class SetupBench {
         const int e = k * kWheels + i;
         if (k < kHorizon - 1) {
           check(field<Cfg::GmT>(std::string("gm") + ks), i, bits_of(sim_->gm_o, e * Cfg::GmT::width, Cfg::GmT::width),
-                raw_of(m.gm[k][i]));
+                to_raw(m.gm[k][i]));
         }
         check(field<Cfg::MCoefT>(std::string("mc") + ks), i, bits_of(sim_->mc_o, e * Cfg::MCoefT::width, Cfg::MCoefT::width),
-              raw_of(m.mc[k][i]));
+              to_raw(m.mc[k][i]));
         check(field<Cfg::XAccT>(std::string("xs") + ks), i, bits_of(sim_->xs_o, e * Cfg::XAccT::width, Cfg::XAccT::width),
-              raw_of(m.xs[k][i]));
+              to_raw(m.xs[k][i]));
       }
       check(field<Cfg::MzAccT>(std::string("mzx") + ks), -1, bits_of(sim_->mzx_o, k * Cfg::MzAccT::width, Cfg::MzAccT::width),
-            raw_of(m.mzx[k]));
+            to_raw(m.mzx[k]));
     }
-    check(field<Cfg::TotalT>("tt_c"), -1, bits_of(sim_->ttc_o, 0, Cfg::TotalT::width), raw_of(m.tt_c));
-    check(field<Cfg::MzT>("mzr"), -1, bits_of(sim_->mzr_o, 0, Cfg::MzT::width), raw_of(m.mzr));
-    check(field<Cfg::InvSpeedT>("inv_v"), -1, bits_of(sim_->inv_v_o, 0, Cfg::InvSpeedT::width), raw_of(m.inv_v));
+    check(field<Cfg::TotalT>("tt_c"), -1, bits_of(sim_->ttc_o, 0, Cfg::TotalT::width), to_raw(m.tt_c));
+    check(field<Cfg::MzT>("mzr"), -1, bits_of(sim_->mzr_o, 0, Cfg::MzT::width), to_raw(m.mzr));
+    check(field<Cfg::InvSpeedT>("inv_v"), -1, bits_of(sim_->inv_v_o, 0, Cfg::InvSpeedT::width), to_raw(m.inv_v));
     check(Field{"status", Cfg::StatusT::width, false, 1.0}, -1, bits_of(sim_->status_o, 0, Cfg::StatusT::width),
           static_cast<std::uint64_t>(m.status.to_uint()));
     return ok;
@@ -248,14 +239,14 @@ std::vector<FxRequest> raw_requests(int n, std::uint64_t seed) {
   for (int k = 0; k < n; ++k) {
     FxRequest r;
     for (int i = 0; i < kWheels; ++i) {
-      r.kappa[i] = from_bits<Cfg::KappaT>(g());
-      r.fz[i] = from_bits<Cfg::FzT>(g());
-      r.t_prev[i] = from_bits<Cfg::TorqueT>(g());
+      r.kappa[i] = from_raw<Cfg::KappaT>(static_cast<long long>(g()));
+      r.fz[i] = from_raw<Cfg::FzT>(static_cast<long long>(g()));
+      r.t_prev[i] = from_raw<Cfg::TorqueT>(static_cast<long long>(g()));
     }
-    r.mu = from_bits<Cfg::MuT>(g());
-    r.v = from_bits<Cfg::SpeedT>(g());
-    r.mz_ref = from_bits<Cfg::MzRefT>(g());
-    r.tt = from_bits<Cfg::TotalT>(g());
+    r.mu = from_raw<Cfg::MuT>(static_cast<long long>(g()));
+    r.v = from_raw<Cfg::SpeedT>(static_cast<long long>(g()));
+    r.mz_ref = from_raw<Cfg::MzRefT>(static_cast<long long>(g()));
+    r.tt = from_raw<Cfg::TotalT>(static_cast<long long>(g()));
     out.push_back(r);
   }
   return out;

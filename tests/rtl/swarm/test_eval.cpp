@@ -64,17 +64,13 @@ struct OnePassCfg : FxConfig {
 
 std::uint64_t mask(int w) { return w >= 64 ? ~0ull : ((1ull << w) - 1); }
 template <class T>
-std::uint64_t raw(const T& v) {
-  return static_cast<std::uint64_t>(v.template slc<T::width>(0).to_int64()) & mask(T::width);
-}
-template <class T>
 T of_raw(std::uint64_t bits) {
   return from_raw<T>(static_cast<long long>(bits & mask(T::width)));
 }
 template <class T>
 std::string show(const T& v) {
   std::ostringstream s;
-  s << v.to_double() << " (raw 0x" << std::hex << raw(v) << ")";
+  s << v.to_double() << " (raw 0x" << std::hex << to_raw(v) << ")";
   return s.str();
 }
 
@@ -253,20 +249,20 @@ class EvalBench {
     model_ = m;
     auto& t = sim_.model();
     for (int i = 0; i < kW; ++i) {
-      set_bits(t.gamma_i, i * Cfg::GammaT::width, Cfg::GammaT::width, raw(m.gamma[i]));
-      set_bits(t.klim_i, i * Cfg::KlimT::width, Cfg::KlimT::width, raw(m.klim[i]));
-      set_bits(t.tprev_i, i * TorqueT::width, TorqueT::width, raw(m.t_prev[i]));
+      set_bits(t.gamma_i, i * Cfg::GammaT::width, Cfg::GammaT::width, to_raw(m.gamma[i]));
+      set_bits(t.klim_i, i * Cfg::KlimT::width, Cfg::KlimT::width, to_raw(m.klim[i]));
+      set_bits(t.tprev_i, i * TorqueT::width, TorqueT::width, to_raw(m.t_prev[i]));
       for (int k = 0; k < kH - 1; ++k)
-        set_bits(t.gm_i, (k * kW + i) * Cfg::GmT::width, Cfg::GmT::width, raw(m.gm[k][i]));
+        set_bits(t.gm_i, (k * kW + i) * Cfg::GmT::width, Cfg::GmT::width, to_raw(m.gm[k][i]));
       for (int j = 0; j < kH; ++j) {
-        set_bits(t.mc_i, (j * kW + i) * Cfg::MCoefT::width, Cfg::MCoefT::width, raw(m.mc[j][i]));
-        set_bits(t.xs_i, (j * kW + i) * Cfg::XAccT::width, Cfg::XAccT::width, raw(m.xs[j][i]));
+        set_bits(t.mc_i, (j * kW + i) * Cfg::MCoefT::width, Cfg::MCoefT::width, to_raw(m.mc[j][i]));
+        set_bits(t.xs_i, (j * kW + i) * Cfg::XAccT::width, Cfg::XAccT::width, to_raw(m.xs[j][i]));
       }
     }
     for (int j = 0; j < kH; ++j)
-      set_bits(t.mzx_i, j * Cfg::MzAccT::width, Cfg::MzAccT::width, raw(m.mzx[j]));
-    set_bits(t.ttc_i, 0, Cfg::TotalT::width, raw(m.tt_c));
-    set_bits(t.mzr_i, 0, Cfg::MzT::width, raw(m.mzr));
+      set_bits(t.mzx_i, j * Cfg::MzAccT::width, Cfg::MzAccT::width, to_raw(m.mzx[j]));
+    set_bits(t.ttc_i, 0, Cfg::TotalT::width, to_raw(m.tt_c));
+    set_bits(t.mzr_i, 0, Cfg::MzT::width, to_raw(m.mzr));
   }
 
   // Drives one particle (or a bubble when p is null) for the next edge, ticks, checks.
@@ -277,10 +273,10 @@ class EvalBench {
       t.in_mode_i = static_cast<std::uint8_t>(p->mode);
       t.in_idx_i = static_cast<std::uint8_t>(p->idx);
       for (int d = 0; d < kDims; ++d) {
-        set_bits(t.x_i, d * PosT::width, PosT::width, raw(p->x[d]));
-        set_bits(t.xb_i, d * PosT::width, PosT::width, raw(p->xb[d]));
-        set_bits(t.xg_i, d * PosT::width, PosT::width, raw(p->xg[d]));
-        set_bits(t.v_i, d * VelT::width, VelT::width, raw(p->v[d]));
+        set_bits(t.x_i, d * PosT::width, PosT::width, to_raw(p->x[d]));
+        set_bits(t.xb_i, d * PosT::width, PosT::width, to_raw(p->xb[d]));
+        set_bits(t.xg_i, d * PosT::width, PosT::width, to_raw(p->xg[d]));
+        set_bits(t.v_i, d * VelT::width, VelT::width, to_raw(p->v[d]));
         set_bits(t.words_i, d * kWordBits, kWordBits, p->w[d]);
       }
       Expected e = reference(model_, *p);

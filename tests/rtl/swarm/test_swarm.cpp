@@ -44,11 +44,6 @@ static_assert(kSolveEdges == solve_cycles<Cfg>() - setup_cycles());
 constexpr int iter_edge(int it) { return (it + 1) * (kP + kL); }
 constexpr int kDrawsPerSolve = kP * (kI + 1);
 
-template <class T>
-std::uint64_t raw_of(const T& v) {
-  const std::uint64_t m = T::width >= 64 ? ~0ull : ((1ull << T::width) - 1);
-  return v.template slc<T::width>(0).to_uint64() & m;
-}
 
 class SwarmBench {
  public:
@@ -124,7 +119,7 @@ class SwarmBench {
           return fail(tag, "gbest " + std::to_string(g) + " != C++ " + std::to_string(core_.trace_gbest(it)) +
                                " at " + at.str());
         const std::uint64_t c = bits_of(sim_->iter_cost_o, 0, Cfg::CostT::width);
-        const std::uint64_t cr = raw_of(core_.trace_gbest_cost(it));
+        const std::uint64_t cr = to_raw(core_.trace_gbest_cost(it));
         if (c != cr)
           return fail(tag, "gbest cost raw " + std::to_string(c) + " != C++ " + std::to_string(cr) + " at " + at.str());
       }
@@ -140,7 +135,7 @@ class SwarmBench {
     if (draws_ - draws0 != kDrawsPerSolve) return fail(tag, "draws " + std::to_string(draws_ - draws0));
     for (int i = 0; i < kWheels; ++i) {
       const std::uint64_t t = bits_of(sim_->tc_o, i * Cfg::TorqueT::width, Cfg::TorqueT::width);
-      const std::uint64_t tr = raw_of(ref.tc[i]);
+      const std::uint64_t tr = to_raw(ref.tc[i]);
       if (t != tr)
         return fail(tag, "tc[" + std::to_string(i) + "] raw " + std::to_string(t) + " != C++ " + std::to_string(tr) +
                              " at cycle " + std::to_string(sim_.cycle()));
@@ -151,7 +146,7 @@ class SwarmBench {
     tick();
     if (sim_->done_o || sim_->busy_o) return fail(tag, "done_o / busy_o one edge after done");
     for (int i = 0; i < kWheels; ++i)
-      if (bits_of(sim_->tc_o, i * Cfg::TorqueT::width, Cfg::TorqueT::width) != raw_of(ref.tc[i]))
+      if (bits_of(sim_->tc_o, i * Cfg::TorqueT::width, Cfg::TorqueT::width) != to_raw(ref.tc[i]))
         return fail(tag, "tc_o did not hold");
     ++solves_;
     return ::testing::AssertionSuccess();
@@ -182,21 +177,21 @@ class SwarmBench {
   }
   void drive_model(const FxModel& m) {
     for (int i = 0; i < kWheels; ++i) {
-      set_bits(sim_->gamma_i, i * Cfg::GammaT::width, Cfg::GammaT::width, raw_of(m.gamma[i]));
-      set_bits(sim_->klim_i, i * Cfg::KlimT::width, Cfg::KlimT::width, raw_of(m.klim[i]));
-      set_bits(sim_->tprev_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, raw_of(m.t_prev[i]));
-      set_bits(sim_->sca_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, raw_of(m.sca[i]));
+      set_bits(sim_->gamma_i, i * Cfg::GammaT::width, Cfg::GammaT::width, to_raw(m.gamma[i]));
+      set_bits(sim_->klim_i, i * Cfg::KlimT::width, Cfg::KlimT::width, to_raw(m.klim[i]));
+      set_bits(sim_->tprev_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, to_raw(m.t_prev[i]));
+      set_bits(sim_->sca_i, i * Cfg::TorqueT::width, Cfg::TorqueT::width, to_raw(m.sca[i]));
       for (int k = 0; k < kHorizon - 1; ++k)
-        set_bits(sim_->gm_i, (k * kWheels + i) * Cfg::GmT::width, Cfg::GmT::width, raw_of(m.gm[k][i]));
+        set_bits(sim_->gm_i, (k * kWheels + i) * Cfg::GmT::width, Cfg::GmT::width, to_raw(m.gm[k][i]));
       for (int j = 0; j < kHorizon; ++j) {
-        set_bits(sim_->mc_i, (j * kWheels + i) * Cfg::MCoefT::width, Cfg::MCoefT::width, raw_of(m.mc[j][i]));
-        set_bits(sim_->xs_i, (j * kWheels + i) * Cfg::XAccT::width, Cfg::XAccT::width, raw_of(m.xs[j][i]));
+        set_bits(sim_->mc_i, (j * kWheels + i) * Cfg::MCoefT::width, Cfg::MCoefT::width, to_raw(m.mc[j][i]));
+        set_bits(sim_->xs_i, (j * kWheels + i) * Cfg::XAccT::width, Cfg::XAccT::width, to_raw(m.xs[j][i]));
       }
     }
     for (int j = 0; j < kHorizon; ++j)
-      set_bits(sim_->mzx_i, j * Cfg::MzAccT::width, Cfg::MzAccT::width, raw_of(m.mzx[j]));
-    set_bits(sim_->ttc_i, 0, Cfg::TotalT::width, raw_of(m.tt_c));
-    set_bits(sim_->mzr_i, 0, Cfg::MzT::width, raw_of(m.mzr));
+      set_bits(sim_->mzx_i, j * Cfg::MzAccT::width, Cfg::MzAccT::width, to_raw(m.mzx[j]));
+    set_bits(sim_->ttc_i, 0, Cfg::TotalT::width, to_raw(m.tt_c));
+    set_bits(sim_->mzr_i, 0, Cfg::MzT::width, to_raw(m.mzr));
   }
 
   tva::rtl::Sim<Vtva_swarm> sim_;

@@ -22,10 +22,6 @@ namespace {
 using namespace tva;
 using C = hls::FxConfig;
 
-template <class T>
-std::uint64_t raw_bits(const T& x) {
-  return x.template slc<T::width>(0).to_uint64();
-}
 
 std::string describe(const AllocRequest& r) {
   char buf[512];
@@ -64,12 +60,12 @@ void run_sequence(const std::string& what, const std::vector<AllocRequest>& reqs
       ASSERT_EQ(t.gbest, csim.trace_gbest(it))
           << what << " request " << k << " iteration " << it << " (cycle " << t.cycle
           << "): gbest particle; " << describe(reqs[k]);
-      ASSERT_EQ(t.cost_raw, raw_bits(csim.trace_gbest_cost(it)))
+      ASSERT_EQ(t.cost_raw, hls::to_raw(csim.trace_gbest_cost(it)))
           << what << " request " << k << " iteration " << it << " (cycle " << t.cycle
           << "): gbest cost; " << describe(reqs[k]);
     }
     for (int i = 0; i < kWheels; ++i) {
-      ASSERT_EQ(raw_bits(got.tc[i]), raw_bits(want.tc[i]))
+      ASSERT_EQ(hls::to_raw(got.tc[i]), hls::to_raw(want.tc[i]))
           << what << " request " << k << " wheel " << i << " (response at cycle "
           << rtl.total_cycles() << "): rtl " << got.tc[i].to_double()
           << " Nm, csim " << want.tc[i].to_double() << " Nm; " << describe(reqs[k]);
@@ -81,14 +77,9 @@ void run_sequence(const std::string& what, const std::vector<AllocRequest>& reqs
   }
 }
 
+// The requests of a closed-loop run of `scenario` with mpc_csim, in order.
 std::vector<AllocRequest> closed_loop_requests(const char* scenario) {
-  const VehicleParams p{};
-  hls::CsimAllocator alloc;
-  LoopOptions opt;
-  opt.record_requests = true;
-  ClosedLoop loop(scenario_by_name(scenario), alloc, p, ControlParams{}, opt);
-  loop.run();
-  return loop.requests();
+  return run_one(scenario_by_name(scenario), "mpc_csim", PsoConfig{}, ControlParams{}, true).requests;
 }
 
 // Edge cases that stay valid: loads at 0 and the maximum, speeds at and below the model minimum,

@@ -1,9 +1,9 @@
-// tva_setup_delay.sv - N-stage delay line of a W-bit datapath word (N = 0: a wire). Aligns
-// values of the set-up pipeline with the outputs of the reciprocal and exp units. Datapath
+// tva_delay.sv - N-stage delay line of a W-bit datapath word (N = 0: a wire). Aligns
+// values with the outputs of pipelined units (set-up, evaluator). Datapath
 // registers: not reset (rtl/README.md).
 `default_nettype none
 
-module tva_setup_delay #(
+module tva_delay #(
   parameter int W = 1,
   parameter int N = 1
 ) (

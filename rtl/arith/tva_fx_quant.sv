@@ -1,4 +1,4 @@
-// tva_eval_quant.sv - conversion of a fixed-point value INTO an ac_fixed type (combinational).
+// tva_fx_quant.sv - conversion of a fixed-point value INTO an ac_fixed type (combinational).
 //
 // Models the assignment of an exact ac_fixed value (InW bits, InF fraction bits, signed if InS)
 // to a narrower or rescaled type (OutW, OutF, OutS) with its quantisation and overflow modes
@@ -9,10 +9,11 @@
 //   Sat   = 1  AC_SAT       clamp to [min, max] of the output type;  Sat = 0  AC_WRAP (low bits)
 // Fraction bits may grow (OutF > InF: exact left shift) or shrink (bits dropped with Round).
 // Saturation compares the exact rounded value with the output range, which is what ac_types
-// does (it skips the test only where overflow cannot happen).
+// does (it skips the test only where overflow cannot happen). Shared by the set-up and the
+// evaluator: every narrowing of a stored value in the datapath goes through it.
 `default_nettype none
 
-module tva_eval_quant #(
+module tva_fx_quant #(
   parameter int InW   = 2,
   parameter int InF   = 0,
   parameter bit InS   = 1'b1,
