@@ -42,3 +42,8 @@ if(TVA_BUILD_RTL)
 endif()
 add_subdirectory(tb)
 add_subdirectory(tests)
+
+# The Verilated models of every RTL unit declared above (rtl/CMakeLists.txt, tva_rtl_unit).
+if(TVA_BUILD_RTL)
+  tva_rtl_models_build()
+endif()

@@ -26,3 +26,9 @@ endif()
 # ---- further hls parts (add_subdirectory(...) of later hls/ folders) go here ----
 add_subdirectory(rng)
 add_subdirectory(alloc)
+# The serial link: UART models (uart/), protocol, codec and host framing (link/).
+foreach(_part uart link)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
+    add_subdirectory(${_part})
+  endif()
+endforeach()

@@ -18,7 +18,7 @@ set(TVA_RTL_PKG ${TVA_RTL_GEN_DIR}/tva_cfg_pkg.sv CACHE INTERNAL "generated pack
 # generator is compiled and run once during configure, and again at build time whenever it (that
 # is, the C++ configuration) changes. It writes only files whose text changed.
 set(_gen_sources gen/main.cpp gen/emit_config.cpp gen/emit_fx_math.cpp gen/emit_setup.cpp
-    gen/emit_swarm.cpp)
+    gen/emit_swarm.cpp gen/emit_link.cpp)
 set(_gen_includes ${CMAKE_SOURCE_DIR}/hls ${CMAKE_SOURCE_DIR}/golden)
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(APPEND _gen_includes ${_eigen_inc})
@@ -52,29 +52,31 @@ add_custom_command(
 add_custom_target(tva_rtl_generated DEPENDS ${TVA_RTL_GEN_DIR}/generated.stamp)
 
 # ---- helpers for the parts
-# tva_rtl_unit(<lib> TOP <module> SOURCES <sv files...> [LABELS <labels...>])
-#   A Verilated static library (PREFIX V<module>, FST tracing compiled in, opened at run time
-#   only) of the package + SOURCES, and two ctest entries on the same source set:
-#   rtl_lint_<module> (verilator --lint-only -Wall, must be clean) and rtl_yosys_<module>
-#   (Yosys 0.23 reads and elaborates it: the subset Yosys and Quartus accept).
+# tva_rtl_unit(<lib> TOP <module> SOURCES <sv files...> [LABELS <labels...>] [TRACE])
+#   Declares a Verilated model of the package + SOURCES (PREFIX V<module>) and two ctest entries
+#   on the same source set: rtl_lint_<module> (verilator --lint-only -Wall, must be clean) and
+#   rtl_yosys_<module> (Yosys 0.23 reads and elaborates it: the subset Yosys and Quartus accept).
+#   <lib> is an INTERFACE target to link. The models themselves are compiled into two shared
+#   static libraries by tva_rtl_models_build() (called once, at the end of the top-level
+#   CMakeLists.txt, after every part and test folder has declared its units): tva_rtl_models_units
+#   (no tracing) and, for units declared with TRACE, tva_rtl_models_traced (FST tracing compiled
+#   in, opened at run time only). Each Verilated library compiles its own copy of the Verilator
+#   runtime and tracing code, about 25 s each: sharing two libraries instead of one per unit
+#   keeps a fresh build within the CI budget. Set -DTVA_RTL_TRACE_ALL=ON to trace every unit.
 #   Inside verilate() warnings are not fatal (configure stays usable); lint fails the suite.
+option(TVA_RTL_TRACE_ALL "Compile FST tracing into every Verilated unit, not only the tops" OFF)
 function(tva_rtl_unit lib)
-  cmake_parse_arguments(U "" "TOP" "SOURCES;LABELS" ${ARGN})
+  cmake_parse_arguments(U "TRACE" "TOP" "SOURCES;LABELS" ${ARGN})
   set(_srcs ${TVA_RTL_PKG} ${U_SOURCES})
-  add_library(${lib} STATIC)
-  verilate(${lib}
-    SOURCES ${_srcs}
-    TOP_MODULE ${U_TOP}
-    PREFIX V${U_TOP}
-    TRACE_FST
-    VERILATOR_ARGS -Wall -Wno-fatal -O3 --x-assign fast --x-initial fast -I${TVA_RTL_GEN_DIR})
-  add_dependencies(${lib} tva_rtl_generated)
-  # The Verilator runtime headers do not compile under the project's -Wextra -Werror: consumers
-  # see the model's include folders as SYSTEM.
-  get_target_property(_inc ${lib} INTERFACE_INCLUDE_DIRECTORIES)
-  set_target_properties(${lib} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_inc}")
-  # Consumers see the trace switches the model was built with.
-  target_compile_definitions(${lib} INTERFACE VM_TRACE=1 VM_TRACE_FST=1)
+  if(U_TRACE OR TVA_RTL_TRACE_ALL)
+    set(_group traced)
+  else()
+    set(_group units)
+  endif()
+  add_library(${lib} INTERFACE)
+  target_link_libraries(${lib} INTERFACE tva_rtl_models_${_group})
+  set_property(GLOBAL APPEND PROPERTY TVA_RTL_TOPS_${_group} ${U_TOP})
+  set_property(GLOBAL PROPERTY TVA_RTL_SRCS_${U_TOP} "${_srcs}")
   set(_labels rtl ${U_LABELS})
   add_test(NAME rtl_lint_${U_TOP}
     COMMAND ${TVA_VERILATOR_EXE} --lint-only -Wall -I${TVA_RTL_GEN_DIR} ${_srcs} --top-module ${U_TOP})
@@ -87,9 +89,48 @@ function(tva_rtl_unit lib)
   endif()
 endfunction()
 
+# tva_rtl_models_build(): compiles every declared unit into its group's library (see above).
+# verilate() attaches its custom commands to targets of the calling directory, so this runs in
+# the directory that creates the libraries (the top level).
+function(tva_rtl_models_build)
+  foreach(_group units traced)
+    add_library(tva_rtl_models_${_group} STATIC)
+    get_property(_tops GLOBAL PROPERTY TVA_RTL_TOPS_${_group})
+    set(_trace)
+    set(_defs VM_TRACE=0 VM_TRACE_FST=0)
+    if(_group STREQUAL traced)
+      set(_trace TRACE_FST)
+      set(_defs VM_TRACE=1 VM_TRACE_FST=1)
+    endif()
+    foreach(_top ${_tops})
+      get_property(_srcs GLOBAL PROPERTY TVA_RTL_SRCS_${_top})
+      verilate(tva_rtl_models_${_group}
+        SOURCES ${_srcs}
+        TOP_MODULE ${_top}
+        PREFIX V${_top}
+        ${_trace}
+        VERILATOR_ARGS -Wall -Wno-fatal -O3 --x-assign fast --x-initial fast -I${TVA_RTL_GEN_DIR})
+    endforeach()
+    if(NOT _tops)
+      # An empty group still has to be a valid library (nothing links it then).
+      target_sources(tva_rtl_models_${_group} PRIVATE ${TVA_RTL_DIR}/gen/empty_models.cpp)
+    endif()
+    add_dependencies(tva_rtl_models_${_group} tva_rtl_generated)
+    # The Verilator runtime headers do not compile under the project's -Wextra -Werror:
+    # consumers see the models' include folders as SYSTEM.
+    get_target_property(_inc tva_rtl_models_${_group} INTERFACE_INCLUDE_DIRECTORIES)
+    if(_inc)
+      set_target_properties(tva_rtl_models_${_group} PROPERTIES
+        INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${_inc}")
+    endif()
+    # Consumers see the trace switches the models were built with.
+    target_compile_definitions(tva_rtl_models_${_group} INTERFACE ${_defs})
+  endforeach()
+endfunction()
+
 # ---- parts (each folder's CMakeLists.txt calls tva_rtl_unit for its unit tops and exports its
 # source list as TVA_RTL_<PART>_SOURCES, CACHE INTERNAL, submodules first)
-foreach(_part rng arith setup swarm top)
+foreach(_part rng arith setup swarm top uart link board)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
     add_subdirectory(${_part})
   endif()

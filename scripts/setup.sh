@@ -14,6 +14,8 @@ PACKAGES=(
   verilator yosys                      # RTL simulation and synthesis
   python3 python3-matplotlib python3-numpy   # report plots (run with /usr/bin/python3)
   dieharder                            # statistical battery for the RNG (scripts/rng_dieharder.sh)
+  clang libclang-rt-14-dev             # libFuzzer target on the host-side frame parser
+  python3-serial socat                 # serial clients of the pty bridge (tests, scripts)
 )
 
 case "${1:-}" in

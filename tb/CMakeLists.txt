@@ -29,6 +29,11 @@ target_link_libraries(tva_report PRIVATE tva_tb tva_warnings)
 target_compile_definitions(tva_report PRIVATE
   TVA_DEFAULT_REPORT_DIR="${PROJECT_BINARY_DIR}/report")
 
+# link/: the virtual RS232 line, the pty bridge and the serial port (tva_tb_link).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/link/CMakeLists.txt)
+  add_subdirectory(link)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

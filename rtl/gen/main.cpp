@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     tva::rtlgen::emit_fx_math(e);
     tva::rtlgen::emit_setup(e);
     tva::rtlgen::emit_swarm(e);
+    tva::rtlgen::emit_link(e);
     const std::filesystem::path dir(argv[1]);
     std::filesystem::create_directories(dir);
     write_if_changed(dir / "tva_cfg_pkg.sv", e.package_text());

@@ -123,6 +123,7 @@ void emit_config(SvEmitter& e);   // sizes, request/response, PSO, model and cos
 void emit_fx_math(SvEmitter& e);  // reciprocal / exp units: internal widths, ROMs
 void emit_setup(SvEmitter& e);    // model set-up pipeline: internal widths
 void emit_swarm(SvEmitter& e);    // evaluator and swarm: internal widths, schedule
+void emit_link(SvEmitter& e);     // serial protocol and UART timing (hls/link/protocol.hpp)
 
 }  // namespace tva::rtlgen
 

@@ -15,4 +15,4 @@ set(TVA_RTL_TOP_SOURCES
   ${TVA_RTL_SWARM_SOURCES}
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_pso_mpc.sv
   CACHE INTERNAL "allocator top sources")
-tva_rtl_unit(tva_rtl_top TOP tva_pso_mpc SOURCES ${TVA_RTL_TOP_SOURCES} LABELS top)
+tva_rtl_unit(tva_rtl_top TOP tva_pso_mpc SOURCES ${TVA_RTL_TOP_SOURCES} LABELS top TRACE)

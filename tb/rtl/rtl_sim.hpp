@@ -1,6 +1,8 @@
 // rtl_sim.hpp - a clocked harness for a Verilated model in the GoogleTest benches (Verilator's
 // modern main, examples/make_tracing_c): the VerilatedContext is owned by a unique_ptr, FST
-// tracing is compiled in but opened only on request, final() runs at the end.
+// tracing is opened only on request, final() runs at the end. Tracing exists only in models
+// compiled with it (VM_TRACE = 1: the tops, or every unit with -DTVA_RTL_TRACE_ALL=ON, see
+// rtl/CMakeLists.txt); asking a model without it for a trace is an error.
 //
 //   tva::rtl::Sim<Vtva_foo> sim("foo");   // TVA_FST=dir -> writes dir/foo.fst
 //   sim->in_i = 3;                         // drive inputs (sim-> is the model)
@@ -16,12 +18,16 @@
 #define TVA_TESTS_RTL_SIM_HPP
 
 #include <verilated.h>
+#if VM_TRACE
 #include <verilated_fst_c.h>
+#endif
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -42,13 +48,23 @@ class Sim {
     } else if (const char* dir = std::getenv("TVA_FST"); dir && *dir) {
       file = std::filesystem::path(dir) / (name + ".fst");
     }
+#if VM_TRACE
     if (!file.empty()) ctx_->traceEverOn(true);
+#endif
     top_ = std::make_unique<Model>(ctx_.get(), "TOP");
     if (!file.empty()) {
+#if VM_TRACE
       if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
       trace_ = std::make_unique<VerilatedFstC>();
       top_->trace(trace_.get(), 99);
       trace_->open(file.c_str());
+#else
+      const std::string what = "Sim(" + name + "): trace " + file.string() +
+                               " requested, but this model was compiled without tracing "
+                               "(configure with -DTVA_RTL_TRACE_ALL=ON)";
+      if (!fst_path.empty()) throw std::runtime_error(what);
+      std::fprintf(stderr, "warning: %s; TVA_FST ignored\n", what.c_str());
+#endif
     }
     top_->clk_i = 0;
     top_->rst_ni = 1;
@@ -56,7 +72,9 @@ class Sim {
   }
   ~Sim() {
     top_->final();
+#if VM_TRACE
     if (trace_) trace_->close();
+#endif
   }
   Sim(const Sim&) = delete;
   Sim& operator=(const Sim&) = delete;
@@ -89,11 +107,15 @@ class Sim {
 
  private:
   void dump() {
+#if VM_TRACE
     if (trace_) trace_->dump(static_cast<std::uint64_t>(2 * cycle_ + (top_->clk_i ? 1 : 0)));
+#endif
   }
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Model> top_;
+#if VM_TRACE
   std::unique_ptr<VerilatedFstC> trace_;
+#endif
   std::uint64_t cycle_ = 0;
 };
 
