@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The main job: set-up, build, both scenarios with every allocator (the RTL top in the loop
-# too), the allocator-quality evaluation, the solve-time and RTL benchmarks, and the report
+# The main job: set-up, build, both scenarios with every allocator (the RTL top in the loop,
+# and the board over the virtual serial link), the allocator-quality evaluation, the solve-time
+# and RTL benchmarks, the link fault campaign (TVA_LINK_FAULTS=0 skips it), and the report
 # under build/report/ (report.md, report.json, bench_*.json, PNG plots), then the word-length
 # sweep of the fixed-point allocator (a few minutes; TVA_SWEEP=0 leaves it out).
 #   scripts/run.sh [--help] [extra arguments passed to tva_report]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-case "${1:-}" in -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 source "$ROOT/scripts/common.sh"
 
 bash "$ROOT/scripts/setup.sh"
@@ -24,6 +25,25 @@ mkdir -p "$OUT"
 # RTL cycles per solve against the model and the paper, and Verilator's speed.
 "$ROOT/build/tb/bench/tva_bench_rtl" --json "$OUT/bench_rtl.json"
 /usr/bin/python3 "$ROOT/scripts/merge_rtl_bench.py" --report "$OUT"
+# The fault campaign on the board top (1e6 random bytes, 1e5 corrupted frames in two halves),
+# three processes in parallel; TVA_LINK_FAULTS=0 leaves it out.
+if [ "${TVA_LINK_FAULTS:-1}" != 0 ]; then
+  F="$ROOT/build/tb/bench/tva_link_faults"
+  "$F" --random-bytes 1000000 --frames 0 --seed 1 --quiet --json "$OUT/link_faults_a.json" > /dev/null &
+  PA=$!
+  "$F" --random-bytes 0 --frames 50000 --seed 2 --quiet --json "$OUT/link_faults_b.json" > /dev/null &
+  PB=$!
+  "$F" --random-bytes 0 --frames 50000 --seed 3 --quiet --json "$OUT/link_faults_c.json" > /dev/null &
+  PC=$!
+  echo "link fault campaign running (three processes, about 10 minutes on 2 cores)" >&2
+  FAIL=0
+  wait $PA || FAIL=1
+  wait $PB || FAIL=1
+  wait $PC || FAIL=1
+  /usr/bin/python3 "$ROOT/scripts/merge_link_faults.py" --report "$OUT" \
+    "$OUT/link_faults_a.json" "$OUT/link_faults_b.json" "$OUT/link_faults_c.json" || FAIL=1
+  [ "$FAIL" = 0 ] || echo "run.sh: the link fault campaign FAILED (report.json link_faults)" >&2
+fi
 /usr/bin/python3 "$ROOT/scripts/plot_report.py" --report "$OUT"
 if [ "${TVA_SWEEP:-1}" != 0 ]; then
   "$ROOT/build/hls/alloc/tools/tva_wordlength_sweep" --out "$OUT/sweep"

@@ -8,8 +8,13 @@
 #include <sstream>
 
 #include "alloc/csim_allocator.hpp"
+#include "alloc/cycle_model.hpp"
 #include "alloc/mpc_allocators.hpp"
+#include "link/protocol.hpp"
+#include "link_client.hpp"
+#include "serial_transport.hpp"
 #ifdef TVA_HAVE_RTL
+#include "rtl/board_transport.hpp"
 #include "rtl/rtl_allocator.hpp"
 #endif
 #include "trace_io.hpp"
@@ -24,9 +29,137 @@ std::unique_ptr<Allocator> make_allocator_with(const std::string& name, const Ve
 #ifdef TVA_HAVE_RTL
   // The Verilated RTL top, called directly (no serial link).
   if (name == "mpc_rtl_core") return std::make_unique<rtl::RtlAllocator>();
+  // The Verilated board top behind the virtual RS232 line at 921,600 baud, bit by bit.
+  if (name == "mpc_rtl") return make_link_allocator(hls::link::kBaudFast);
 #endif
+  // The board on a serial device (a real board, or tva_pty_serve's pty):
+  // "mpc_serial:<device>[@<baud>]", default 921,600 baud.
+  if (name.rfind("mpc_serial:", 0) == 0) {
+    std::string dev = name.substr(11);
+    long long baud = hls::link::kBaudFast;
+    if (const auto at = dev.rfind('@'); at != std::string::npos) {
+      baud = std::stoll(dev.substr(at + 1));
+      dev = dev.substr(0, at);
+    }
+    if (dev.empty()) throw std::invalid_argument("mpc_serial: no device (mpc_serial:/dev/ttyUSB0@921600)");
+    // Wall-clock deadline: a real board answers within the nominal loop time, so twice that plus
+    // 5 ms for the operating system's serial driver; a pseudo-terminal is served by the
+    // simulated board (tva_pty_serve), about 100 times slower than real time: 2 s.
+    const bool pty = dev.rfind("/dev/pts/", 0) == 0;
+    const double deadline_us = pty ? 2e6 : 2.0 * link::nominal_loop_us(baud) + 5000.0;
+    return std::make_unique<link::LinkAllocator>(
+        "mpc_serial", std::make_unique<link::SerialTransport>(dev, baud), deadline_us);
+  }
   return make_allocator(name, vp);
 }
+
+#ifdef TVA_HAVE_RTL
+std::unique_ptr<link::LinkAllocator> make_link_allocator(long long baud, const link::LineFaults& h2b,
+                                                         const link::LineFaults& b2h,
+                                                         const std::string& fst_path) {
+  // Deadline: twice the nominal loop time (request, solve, response back to back).
+  return std::make_unique<link::LinkAllocator>(
+      "mpc_rtl", std::make_unique<rtl::SimBoardTransport>(baud, h2b, b2h, fst_path),
+      2.0 * link::nominal_loop_us(baud));
+}
+#endif
+
+#ifdef TVA_HAVE_RTL
+Json link_stats_json(const link::LinkStats& s) {
+  Json j = Json::object();
+  j["requests"] = static_cast<double>(s.requests);
+  j["answered"] = static_cast<double>(s.answered);
+  j["fallbacks"] = static_cast<double>(s.fallbacks());
+  j["timeouts"] = static_cast<double>(s.timeouts);
+  j["refused"] = static_cast<double>(s.refused);
+  j["stale"] = static_cast<double>(s.stale);
+  j["bad_frames"] = static_cast<double>(s.bad_frames);
+  j["long_requests"] = static_cast<double>(s.long_requests);
+  if (s.latency_count > 0) {
+    j["loop_latency_us_min"] = s.latency_us_min;
+    j["loop_latency_us_mean"] = s.latency_us_sum / static_cast<double>(s.latency_count);
+    j["loop_latency_us_max"] = s.latency_us_max;
+  }
+  return j;
+}
+
+namespace {
+
+Json link_rate_json(long long baud, const std::vector<link::LinkStats>& runs) {
+  namespace hl = hls::link;
+  const double char_us = 1e6 * hl::kBitsPerChar / static_cast<double>(baud);
+  Json j = Json::object();
+  j["baud"] = static_cast<double>(baud);
+  j["request_bytes"] = hl::kRequestFrameBytes;
+  j["request_bytes_with_tprev"] = hl::kRequestTprevFrameBytes;
+  j["response_bytes"] = hl::kResponseFrameBytes;
+  j["frame_time_us"] = hl::kRequestFrameBytes * char_us;
+  j["response_frame_time_us"] = hl::kResponseFrameBytes * char_us;
+  j["solve_us"] = 1e6 * hls::solve_cycles() / static_cast<double>(hl::kBoardClockHz);
+  double lo = 0, hi = 0, sum = 0;
+  std::uint64_t n = 0;
+  for (const auto& s : runs) {
+    if (s.latency_count == 0) continue;
+    lo = n == 0 ? s.latency_us_min : std::min(lo, s.latency_us_min);
+    hi = std::max(hi, s.latency_us_max);
+    sum += s.latency_us_sum;
+    n += s.latency_count;
+  }
+  if (n > 0) {
+    // The loop latency of a normal (short) request is the minimum: every short exchange takes the
+    // same number of clocks; the maximum is the long request (t_prev carried).
+    j["loop_latency_us"] = lo;
+    j["loop_latency_us_max"] = hi;
+    j["loop_latency_us_mean"] = sum / static_cast<double>(n);
+    j["exchanges"] = static_cast<double>(n);
+    j["share_of_control_period_pct"] = 100.0 * lo / (1e6 * MpcConfig{}.ts);
+  }
+  return j;
+}
+
+}  // namespace
+
+Json link_section(const std::vector<link::LinkStats>& fast, const Json& fast_runs, bool quick,
+                  const std::function<void(const std::string&, int, int)>& progress) {
+  namespace hl = hls::link;
+  Json j = link_rate_json(hl::kBaudFast, fast);
+  j["runs"] = fast_runs;
+  // 115,200 baud: the first 0.3 s of the mu = 0.3 run (30 exchanges) measure the latency.
+  Scenario sc = scenario_by_name("dlc_mu0.3_60kmh");
+  Scenario slow_sc = sc;
+  slow_sc.duration = 0.3;
+  auto slow = make_link_allocator(hl::kBaudSlow);
+  run_with(slow_sc, *slow, ControlParams{}, false,
+           [&](int k, int n) { progress("link 115200 baud", k, n); });
+  Json rates = Json::array();
+  rates.push_back(link_rate_json(hl::kBaudSlow, {slow->stats()}));
+  rates.push_back(link_rate_json(hl::kBaudFast, fast));
+  j["rates"] = rates;
+  // Bit errors at 1e-4 in both directions.
+  link::LineFaults f;
+  f.bit_error_rate = 1e-4;
+  f.seed = 7;
+  link::LineFaults fb = f;
+  fb.seed = 8;
+  Scenario ber_sc = sc;
+  if (quick) ber_sc.duration = 1.5;
+  auto ber = make_link_allocator(hl::kBaudFast, f, fb);
+  const RunResult r = run_with(ber_sc, *ber, ControlParams{}, false,
+                               [&](int k, int n) { progress("link bit errors 1e-4", k, n); });
+  Json bj = link_stats_json(ber->stats());
+  bj["bit_error_rate"] = f.bit_error_rate;
+  bj["scenario"] = ber_sc.name;
+  bj["duration_s"] = ber_sc.duration;
+  bj["completed"] = r.metrics.completed;
+  bj["yaw_stable"] = r.metrics.yaw_stable;
+  bj["J1e"] = r.metrics.j1e;
+  const auto ls = dynamic_cast<rtl::SimBoardTransport&>(ber->transport()).line().stats();
+  bj["bits_flipped_to_board"] = static_cast<double>(ls.host_to_board.bits_flipped);
+  bj["bits_flipped_to_host"] = static_cast<double>(ls.board_to_host.bits_flipped);
+  j["bit_errors"] = bj;
+  return j;
+}
+#endif
 
 RunResult run_with(const Scenario& sc, Allocator& alloc, const ControlParams& cp,
                    bool record_requests, const std::function<void(int, int)>& progress) {
@@ -238,6 +371,41 @@ std::string report_markdown(const Json& report) {
       md << "| " << k << " | " << v.dump() << " |\n";
     }
     md << "\n";
+  }
+  if (const Json* q = report.find("link"); q && q->members()) {
+    md << "## Board over the serial link (mpc_rtl)\n\n";
+    md << "The Verilated board top (rtl/board/tva_board_top: UART, frame codec, allocator) in the"
+          " closed loop, reached bit by bit through the virtual RS232 line (tb/link/line_model)."
+          " loop_latency_us is measured on the simulated pins from the first request bit to the"
+          " last response bit; frame_time_us is the request frame alone (10-bit characters back to"
+          " back). The character time dominates: 45 characters of 10.85 us at 921,600 baud against"
+          " a 37 us solve.\n\n| baud | request bytes | response bytes | request frame [us] |"
+          " solve [us] | loop latency [us] | of the 10 ms period |\n|---|---|---|---|---|---|---|\n";
+    if (const Json* rates = q->find("rates"); rates && rates->elements()) {
+      for (const Json& r : *rates->elements()) {
+        auto num = [&](const char* k) { const Json* v = r.find(k); return v ? v->as_number() : -1.0; };
+        char row[256];
+        std::snprintf(row, sizeof row, "| %.0f | %.0f | %.0f | %.1f | %.1f | %.1f | %.2f %% |\n",
+                      num("baud"), num("request_bytes"), num("response_bytes"), num("frame_time_us"),
+                      num("solve_us"), num("loop_latency_us"), num("share_of_control_period_pct"));
+        md << row;
+      }
+    }
+    md << "\n";
+    if (const Json* runs = q->find("runs"); runs && runs->members()) {
+      md << "| run at 921,600 baud | key | value |\n|---|---|---|\n";
+      for (const auto& [name, run] : *runs->members()) {
+        if (!run.members()) continue;
+        for (const auto& [k, v] : *run.members()) md << "| " << name << " | " << k << " | " << v.dump() << " |\n";
+      }
+      md << "\n";
+    }
+    if (const Json* b = q->find("bit_errors"); b && b->members()) {
+      md << "Bit errors in both directions (a lost or refused answer falls back to sca for that"
+            " step; the next request then carries t_prev):\n\n| key | value |\n|---|---|\n";
+      for (const auto& [k, v] : *b->members()) md << "| " << k << " | " << v.dump() << " |\n";
+      md << "\n";
+    }
   }
   if (const Json* a = report.find("acceptance_mu0.3"); a && a->members()) {
     md << "## Acceptance criteria (mu = 0.3)\n\n| criterion | met |\n|---|---|\n";

@@ -11,14 +11,35 @@
 #include "closed_loop.hpp"
 #include "json.hpp"
 #include "metrics.hpp"
+#ifdef TVA_HAVE_RTL
+#include "line_model.hpp"
+#include "link_client.hpp"
+#endif
 
 namespace tva {
 
 // Allocator by name: make_allocator()'s (none, sca, mpc_golden, mpc_exact), with the PSO settings
 // for "mpc_golden", "mpc_csim", the fixed-point C simulation of hls/alloc, and (when the RTL is
-// built, TVA_HAVE_RTL) "mpc_rtl_core", the Verilated RTL top called directly.
+// built, TVA_HAVE_RTL) "mpc_rtl_core", the Verilated RTL top called directly, and "mpc_rtl", the
+// Verilated board top over the virtual RS232 line at 921,600 baud.
 std::unique_ptr<Allocator> make_allocator_with(const std::string& name, const VehicleParams& vp,
                                                const PsoConfig& pso);
+
+#ifdef TVA_HAVE_RTL
+// "mpc_rtl" at any of the board's baud rates, with line faults in either direction.
+std::unique_ptr<link::LinkAllocator> make_link_allocator(long long baud,
+                                                         const link::LineFaults& h2b = {},
+                                                         const link::LineFaults& b2h = {},
+                                                         const std::string& fst_path = {});
+// The counters of a link allocator as JSON (requests, answered, timeouts, refused, stale,
+// bad_frames, long_requests, fallbacks, loop_latency_us_min/mean/max).
+Json link_stats_json(const link::LinkStats& s);
+// report.json "link": frame sizes, frame times and measured loop latencies at 921,600 baud (from
+// `fast`, the fault-free mpc_rtl runs) and at 115,200 baud (a short run made here), and the mu = 0.3
+// manoeuvre at a bit-error rate of 1e-4 in both directions (the whole run, or 1.5 s if quick).
+Json link_section(const std::vector<link::LinkStats>& fast, const Json& fast_runs, bool quick,
+                  const std::function<void(const std::string&, int, int)>& progress);
+#endif
 
 struct RunResult {
   Scenario scenario;

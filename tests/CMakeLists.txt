@@ -4,7 +4,11 @@ function(tva_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tva_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  # gtest_discover_tests keeps only the first element of a list given through PROPERTIES, so the
+  # labels are given to the folder instead: every test of the folder carries them (CMake's
+  # directory LABELS property).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set_property(DIRECTORY APPEND PROPERTY LABELS ${T_LABELS})
 endfunction()
 
 add_subdirectory(plant)

@@ -29,8 +29,16 @@
 //   v          16    no      2^-10 m/s    0 .. 64 m/s         (0 .. 256 m/s)
 //   mz_ref     18    yes     2^-4 Nm      +-8192 Nm           (+-32768 Nm)
 //   tt         20    yes     2^-8 Nm      +-2048 Nm           (same)
-// t_prev does NOT travel: the board holds its own previous command (the torques of its last
-// solved response; zero after reset or clear).
+// t_prev travels only when the board does not hold it. The board keeps its own previous command
+// (the torques of its last solve; zero after reset or a break), and a request of 25 bytes uses
+// it. A LONG request (LEN 34) appends t_prev[4] (18 bits each, signed, LSB 2^-8 Nm = TorqueT,
+// packed LSB first from byte 25 bit 0) and replaces the board's previous command with it before
+// the solve. The host sends the long form whenever the plant's previous torques differ from what
+// the board holds: the first request after a break, and after any step where the plant applied
+// something else (a fallback after a lost or refused answer).
+// DECISION (t_prev on demand): the torque-rate term of the cost needs the torques the plant really
+// applied; sending them always would cost 9 bytes per request (83 us at 921,600 baud), sending
+// them never would make every step after a fault (and the first) solve a different problem.
 //
 // DECISION (wire ranges): chosen so that one request frame is 30 bytes and the loop
 // (first request bit to last response bit) fits 500 us at 921,600 baud: 30 + 15 bytes of 10 bits
@@ -82,6 +90,11 @@ inline constexpr int kRequestBits = kWheels * kKappaField.bits + kWheels * kFzFi
 inline constexpr int kRequestPayloadBytes = (kRequestBits + 7) / 8;
 inline constexpr int kRequestFrameBytes = kHeaderBytes + kRequestPayloadBytes + kCrcBytes;
 static_assert(kRequestBits == 199 && kRequestPayloadBytes == 25 && kRequestFrameBytes == 30);
+// The long request: the short payload, then t_prev[4] from byte kRequestPayloadBytes.
+inline constexpr int kTprevBits = kWheels * Cfg::TorqueT::width;
+inline constexpr int kRequestTprevPayloadBytes = kRequestPayloadBytes + (kTprevBits + 7) / 8;
+inline constexpr int kRequestTprevFrameBytes = kHeaderBytes + kRequestTprevPayloadBytes + kCrcBytes;
+static_assert(kRequestTprevPayloadBytes == 34 && kRequestTprevFrameBytes == 39);
 static_assert(kKappaField.bits <= kKappaField.type_width && kFzField.bits <= kFzField.type_width &&
               kMuField.bits <= kMuField.type_width && kSpeedField.bits <= kSpeedField.type_width &&
               kMzRefField.bits <= kMzRefField.type_width &&
@@ -115,11 +128,21 @@ inline constexpr long long kBaudSlow = 115'200;
 inline constexpr long long kBaudFast = 921'600;
 inline constexpr int kClocksPerBitSlow = clocks_per_bit(kBaudSlow);
 inline constexpr int kClocksPerBitFast = clocks_per_bit(kBaudFast);
-static_assert(kClocksPerBitSlow == 434 && kClocksPerBitFast == 54);
+// Third setting of the board's baud switch: 3,000,000 baud (17 clocks, -1.96 %), the top rate of
+// common USB-serial bridges (FT232R). Used for bring-up and to push large fault campaigns through
+// the simulated board quickly (tb/link, tva_link_faults).
+inline constexpr long long kBaudBringUp = 3'000'000;
+inline constexpr int kClocksPerBitBringUp = clocks_per_bit(kBaudBringUp);
+// Fourth setting: 6,250,000 baud, the UART's fastest (kMinClocksPerBit = 8 clocks per bit), for
+// board-to-board links and for the fault campaigns (tva_link_faults).
+inline constexpr long long kBaudMax = 6'250'000;
+inline constexpr int kClocksPerBitMax = clocks_per_bit(kBaudMax);
+static_assert(kClocksPerBitSlow == 434 && kClocksPerBitFast == 54 && kClocksPerBitBringUp == 17);
 // Width of a clocks-per-bit setting on the UART's ports (up to 65,535: 763 baud at 50 MHz).
 inline constexpr int kClocksPerBitWidth = 16;
 // Smallest setting the UART supports (mid-bit majority vote of three samples needs room).
 inline constexpr int kMinClocksPerBit = 8;
+static_assert(kClocksPerBitMax == kMinClocksPerBit);
 
 // ---------------------------------------------------------------- header byte positions
 // Positions of the header bytes in a frame (the line order listed at the top of this file); the
@@ -130,6 +153,11 @@ inline constexpr int kLenIndex = 2;
 static_assert(kLenIndex + 1 == kHeaderBytes);
 static_assert(kSofIndex == 0 && kSeqIndex == kSofIndex + 1,
               "the CRC covers every byte after SOF (SEQ, LEN, PAYLOAD)");
+
+// ---------------------------------------------------------------- board (rtl/board)
+// Baud switch baud_sel_i[1:0]: 0 = kBaudSlow, 1 = kBaudFast, 2 = kBaudBringUp, 3 = kBaudMax.
+// LEDs hold each event for 2^kLedHoldBits clocks (84 ms at 50 MHz), so a 37 us solve is visible.
+inline constexpr int kLedHoldBits = 22;
 
 }  // namespace tva::hls::link
 

@@ -23,6 +23,8 @@ void emit_link(SvEmitter& e) {
   e.int_param("LinkRequestBits", l::kRequestBits);
   e.int_param("LinkRequestPayloadBytes", l::kRequestPayloadBytes);
   e.int_param("LinkRequestFrameBytes", l::kRequestFrameBytes);
+  e.int_param("LinkRequestTprevPayloadBytes", l::kRequestTprevPayloadBytes, "long request: + t_prev");
+  e.int_param("LinkRequestTprevFrameBytes", l::kRequestTprevFrameBytes);
   e.int_param("LinkResponsePayloadBytes", l::kResponsePayloadBytes);
   e.int_param("LinkResponseFrameBytes", l::kResponseFrameBytes);
   e.int_param("LinkReplyShift", l::kReplyShift, "STATUS bits 3:2 = reply code");
@@ -32,6 +34,9 @@ void emit_link(SvEmitter& e) {
   e.int_param("UartMinClocksPerBit", l::kMinClocksPerBit);
   e.int_param("UartClocksPerBitSlow", l::kClocksPerBitSlow, "115,200 baud at 50 MHz");
   e.int_param("UartClocksPerBitFast", l::kClocksPerBitFast, "921,600 baud at 50 MHz");
+  e.int_param("UartClocksPerBitBringUp", l::kClocksPerBitBringUp, "3,000,000 baud at 50 MHz");
+  e.int_param("UartClocksPerBitMax", l::kClocksPerBitMax, "6,250,000 baud at 50 MHz");
+  e.int_param("BoardLedHoldBits", l::kLedHoldBits, "LED event hold: 2^bits clocks");
   e.int_param("UartBitsPerChar", l::kBitsPerChar, "8N1: start, 8 data bits, stop");
   e.int_param("LinkSofIndex", l::kSofIndex, "header byte positions in a frame");
   e.int_param("LinkSeqIndex", l::kSeqIndex);

@@ -58,6 +58,8 @@ int run(int argc, char** argv) {
            "requests for the allocator-quality section: a block of N/2 from each scenario's "
            "mpc_golden run (default: all of them, 3000)");
   p.flag("no-quality", "leave out the allocator-quality and fixed-point sections");
+  p.flag("link-quick", "link section: a 1.5 s bit-error run instead of the whole manoeuvre");
+  p.flag("no-link", "leave out the board over the serial link (mpc_rtl, the \"link\" section)");
   cli::add_pso_options(p);
   p.parse(argc, argv);
   if (p.has("help")) {
@@ -80,6 +82,10 @@ int run(int argc, char** argv) {
   std::vector<std::vector<TraceRow>> golden_traces;
   std::vector<double> dlc_entry;
   Json rtl_runs = Json::object();
+#ifdef TVA_HAVE_RTL
+  Json link_runs = Json::object();
+  std::vector<link::LinkStats> link_fast;
+#endif
   std::uint64_t rtl_cycles = 0, rtl_cycles_min = 0, rtl_cycles_max = 0;
   std::size_t rtl_steps = 0, rtl_mismatched = 0;
   double rtl_wall = 0.0;
@@ -147,10 +153,40 @@ int run(int argc, char** argv) {
                    static_cast<unsigned long long>(core.max_cycles()),
                    static_cast<double>(core.total_cycles()) / r.wall_s);
     }
+    if (!p.has("no-rtl") && !p.has("no-link")) {
+      // The board top over the virtual RS232 line at 921,600 baud, bit by bit (mpc_rtl).
+      const std::string label = sc.name + "/mpc_rtl";
+      auto link = make_link_allocator(hls::link::kBaudFast);
+      const RunResult r = run_with(sc, *link, ControlParams{}, false,
+                                   [&](int k, int n) { cli::progress_line(label, k, n); });
+      const std::string trace = "trace_" + sc.name + "_mpc_rtl.csv";
+      write_trace_csv((out / trace).string(), r.trace);
+      Json aj = metrics_json(r.metrics);
+      aj["trace"] = trace;
+      aj["wall_s"] = r.wall_s;
+      sj["allocators"]["mpc_rtl"] = aj;
+      const TorqueComparison c = compare_torques(r.trace, csim_trace);
+      Json lj = link_stats_json(link->stats());
+      lj["steps_compared"] = static_cast<double>(c.steps_compared);
+      lj["steps_mismatched"] = static_cast<double>(c.steps_mismatched + (c.length_differs ? 1 : 0));
+      lj["first_mismatch_step"] = static_cast<double>(c.first_mismatch);
+      link_runs[sc.name] = lj;
+      link_fast.push_back(link->stats());
+      std::fprintf(stderr, "  link vs csim: %zu steps, %zu mismatched; loop %.1f us; fallbacks %llu\n",
+                   c.steps_compared, c.steps_mismatched,
+                   link->stats().latency_us_sum / std::max<double>(1.0, static_cast<double>(link->stats().latency_count)),
+                   static_cast<unsigned long long>(link->stats().fallbacks()));
+    }
 #endif
     scs[sc.name] = sj;
   }
   report["scenarios"] = scs;
+#ifdef TVA_HAVE_RTL
+  if (!link_fast.empty()) {
+    report["link"] = link_section(link_fast, link_runs, p.has("link-quick"),
+                                  [&](const std::string& label, int k, int n) { cli::progress_line(label, k, n); });
+  }
+#endif
   if (rtl_steps > 0) {
     Json rj = Json::object();
     rj["allocator"] = "mpc_rtl_core";

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #ifdef TVA_HAVE_RTL
+#include "link/protocol.hpp"
 #include "rtl/rtl_allocator.hpp"
 #endif
 #include "alloc/request_io.hpp"
@@ -30,9 +31,11 @@ int run(int argc, char** argv) {
   p.option("slope-start", "X", "X position where the grade begins [m] (default 200)");
   p.option("duration", "T", "simulated time [s] (default 15)");
   p.option("allocator", "NAME",
-           "none, sca, mpc_golden (default), mpc_exact, mpc_csim (fixed-point C simulation) or "
-           "mpc_rtl_core (the Verilated RTL top, when built)");
-  p.option("fst", "OUT.fst", "with mpc_rtl_core: write an FST trace of every clock (GTKWave)");
+           "none, sca, mpc_golden (default), mpc_exact, mpc_csim (fixed-point C simulation), "
+           "mpc_rtl_core (the Verilated RTL top, when built), mpc_rtl (the Verilated board over "
+           "the virtual RS232 line at 921,600 baud) or mpc_serial:DEVICE[@BAUD] (a board, or "
+           "tva_pty_serve, on a serial device)");
+  p.option("fst", "OUT.fst", "with mpc_rtl_core or mpc_rtl: write an FST trace of every clock (GTKWave)");
   cli::add_pso_options(p);
   cli::add_control_options(p);
   p.option("trace", "OUT.csv", "write the per-period trace");
@@ -69,12 +72,22 @@ int run(int argc, char** argv) {
   const auto progress = [&](int k, int n) {
     if (!quiet) cli::progress_line(label, k, n);
   };
-  if (p.has("fst") && alloc != "mpc_rtl_core") throw std::runtime_error("--fst needs --allocator mpc_rtl_core");
+  if (p.has("fst") && alloc != "mpc_rtl_core" && alloc != "mpc_rtl") {
+    throw std::runtime_error("--fst needs --allocator mpc_rtl_core or mpc_rtl");
+  }
   std::unique_ptr<Allocator> owned;
 #ifdef TVA_HAVE_RTL
-  if (auto f = p.str("fst")) owned = std::make_unique<rtl::RtlAllocator>(*f);
+  if (auto f = p.str("fst")) {
+    if (alloc == "mpc_rtl") {
+      owned = make_link_allocator(hls::link::kBaudFast, {}, {}, *f);
+    } else {
+      owned = std::make_unique<rtl::RtlAllocator>(*f);
+    }
+  }
 #else
-  if (alloc == "mpc_rtl_core") throw std::runtime_error("mpc_rtl_core: this build has no RTL (TVA_BUILD_RTL=OFF)");
+  if (alloc == "mpc_rtl_core" || alloc == "mpc_rtl") {
+    throw std::runtime_error(alloc + ": this build has no RTL (TVA_BUILD_RTL=OFF)");
+  }
 #endif
   const RunResult r = owned ? run_with(sc, *owned, cli::control_from(p), p.has("requests"), progress)
                             : run_one(sc, alloc, pso, cli::control_from(p), p.has("requests"), progress);

@@ -11,4 +11,8 @@ if(TARGET tva_tb_rtl)
   add_executable(tva_bench_rtl tva_bench_rtl.cpp ../apps/cli.cpp)
   target_include_directories(tva_bench_rtl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(tva_bench_rtl PRIVATE tva_tb tva_tb_rtl tva_warnings)
+  # The fault campaign on the board top over the line model (tb/rtl/link_faults.hpp).
+  add_executable(tva_link_faults tva_link_faults.cpp ../apps/cli.cpp)
+  target_include_directories(tva_link_faults PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(tva_link_faults PRIVATE tva_tb tva_tb_rtl tva_warnings)
 endif()

@@ -6,3 +6,9 @@ tva_add_test(test_closed_loop
   SOURCES test_closed_loop.cpp
   LIBS tva_tb
   LABELS closed_loop)
+# The Verilated board on a pty, driven by pyserial and by tva_sim (pty/pty_board_test.sh).
+if(TARGET tva_pty_serve)
+  add_test(NAME pty_board_serial_clients
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pty/pty_board_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(pty_board_serial_clients PROPERTIES LABELS "rtl;board;link" TIMEOUT 120)
+endif()

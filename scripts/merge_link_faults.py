@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""Adds the link fault campaign (tva_link_faults --json, one file per part) to report.json
+("link_faults": the parts and their sums) and report.md (a table), and draws the link's time
+budget (plot_link.png: request, solve, response against the 10 ms control period, per baud rate)
+from report.json "link".
+
+Usage: merge_link_faults.py --report DIR FILE...
+"""
+import argparse
+import json
+import sys
+
+from report_sections import Report
+
+MARK = "## Serial link under faults"
+SUM_KEYS = ["random_bytes", "corrupted_frames", "good_requests", "solved", "refused", "unanswered",
+            "unexpected_replies", "torque_mismatches", "clocks", "wall_s"]
+
+
+def plot_link(rep, directory):
+    link = rep.json.get("link")
+    if not link or "rates" not in link:
+        return None
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    rates = link["rates"]
+    fig, ax = plt.subplots(figsize=(7.5, 2.6))
+    for i, r in enumerate(rates):
+        req, solve, resp = r["frame_time_us"], r["solve_us"], r["response_frame_time_us"]
+        meas = r.get("loop_latency_us", req + resp)
+        # the response header overlaps the solve: what is left of the solve after 3 characters
+        char = req / r["request_bytes"]
+        wait = max(0.0, solve - 3 * char)
+        ax.barh(i, req, color="#4477aa", label="request frame" if i == 0 else None)
+        ax.barh(i, wait, left=req, color="#ee6677", label="solve not hidden" if i == 0 else None)
+        ax.barh(i, resp, left=req + wait, color="#228833", label="response frame" if i == 0 else None)
+        ax.text(meas * 1.02, i, f"{meas:.0f} us measured ({100 * meas / 10000:.1f} % of 10 ms)",
+                va="center", fontsize=8)
+    ax.set_yticks(range(len(rates)))
+    ax.set_yticklabels([f"{r['baud']:,.0f} baud" for r in rates])
+    ax.set_xscale("log")
+    ax.set_xlim(50, 30000)
+    ax.axvline(10000, color="k", lw=1, ls="--")
+    ax.text(10000 * 0.97, len(rates) - 0.55, "control period 10 ms", ha="right", fontsize=8)
+    ax.axvline(500, color="grey", lw=0.8, ls=":")
+    ax.set_xlabel("time from the first request bit [us] (log)")
+    ax.legend(loc="lower right", fontsize=7, frameon=False)
+    ax.set_title("Loop latency over the serial link: 8N1, request 30 B, response 15 B", fontsize=9)
+    fig.tight_layout()
+    path = f"{directory}/plot_link.png"
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return "plot_link.png"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--report", required=True, metavar="DIR", help="report directory")
+    ap.add_argument("parts", nargs="+", metavar="FILE", help="tva_link_faults --json outputs")
+    args = ap.parse_args(argv)
+    try:
+        rep = Report(args.report)
+        parts = []
+        for p in args.parts:
+            with open(p) as f:
+                parts.append(json.load(f))
+    except (OSError, ValueError) as e:
+        print(f"merge_link_faults.py: {e}", file=sys.stderr)
+        return 1
+    total = {k: sum(p.get(k, 0) for p in parts) for k in SUM_KEYS}
+    total["max_abs_torque_nm"] = max(p.get("max_abs_torque_nm", 0.0) for p in parts)
+    total["passed"] = all(p.get("passed", False) for p in parts)
+    total["baud"] = parts[0].get("baud")
+    total["parts"] = parts
+    rep.json["link_faults"] = total
+    rows = [f"The Verilated board top at {total['baud']:,.0f} baud through the line model, bit by bit "
+            "(tva_link_faults): random bytes in bursts of 1-2000 between good requests, then "
+            "corrupted request frames (1-3 flipped bits, or a burst of <= 16 bits: all detected by "
+            "CRC-16) back to back among good ones. Refusals are explicit answers to requests that "
+            "arrived while the previous response was still going out.", "",
+            "| figure | value |", "|---|---|"]
+    for k in ["random_bytes", "corrupted_frames", "good_requests", "solved", "refused",
+              "unanswered", "unexpected_replies", "torque_mismatches", "max_abs_torque_nm",
+              "clocks", "wall_s", "passed"]:
+        v = total[k]
+        rows.append(f"| {k} | {v:,.0f} |" if isinstance(v, (int, float)) and not isinstance(v, bool)
+                    and k != "max_abs_torque_nm" and k != "wall_s" else f"| {k} | {v} |")
+    png = plot_link(rep, args.report)
+    if png:
+        rows += ["", f"![serial link time budget]({png})"]
+    rep.set_section(MARK, rows)
+    rep.save()
+    print(f"merge_link_faults.py: {len(parts)} part(s) into {rep.json_path} and {rep.md_path}")
+    return 0 if total["passed"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

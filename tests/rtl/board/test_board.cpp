@@ -1,0 +1,158 @@
+// test_board.cpp - the board top (rtl/board/tva_board_top) on its pins, through the line model:
+// the closed loop over the link equals the C simulation step for step; every good request among
+// garbage and corrupted frames is answered exactly once, no corrupted one is; the loop latency;
+// the break; deadlines, refusals of stale answers and the long request after a fallback.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "alloc/csim_allocator.hpp"
+#include "alloc/cycle_model.hpp"
+#include "alloc/pso_mpc.hpp"
+#include "link/frame.hpp"
+#include "link/protocol.hpp"
+#include "link/response.hpp"
+#include "link/wire.hpp"
+#include "report.hpp"
+#include "rtl/board_transport.hpp"
+#include "rtl/link_faults.hpp"
+#include "scenario.hpp"
+
+namespace {
+
+using namespace tva;
+namespace hl = tva::hls::link;
+using C = hls::FxConfig;
+
+// A realistic quantised request (the closed loop's ranges).
+hls::FxRequest random_request(std::mt19937_64& g) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  AllocRequest r;
+  for (int i = 0; i < kWheels; ++i) {
+    r.kappa[i] = 0.02 * u(g);
+    r.fz[i] = 3500.0 + 1500.0 * u(g);
+    r.t_prev[i] = 300.0 * u(g);
+  }
+  r.mu = 0.55 + 0.25 * u(g);
+  r.v = 20.0 + 5.0 * u(g);
+  r.mz_ref = 1500.0 * u(g);
+  r.tt = 600.0 * u(g);
+  return hls::quantise_request<C>(r);
+}
+
+std::vector<std::uint8_t> request_frame(std::uint8_t seq, const hls::FxRequest& q) {
+  const auto p = hl::pack_request(q);
+  return hl::encode_frame(seq, p);
+}
+
+TEST(RtlBoard, ClosedLoopOverTheLinkEqualsCsimAtEveryStep) {
+  // The first 1.5 s of the mu = 0.3 manoeuvre (150 steps; the whole run of both scenarios is in
+  // scripts/run.sh's report: "mpc_rtl" in report.json, "link" section).
+  Scenario sc = scenario_by_name("dlc_mu0.3_60kmh");
+  sc.duration = 1.5;
+  hls::CsimAllocator csim;
+  const RunResult a = run_with(sc, csim);
+  auto link = make_link_allocator(hl::kBaudFast);
+  const RunResult b = run_with(sc, *link);
+  const TorqueComparison cmp = compare_torques(a.trace, b.trace);
+  EXPECT_EQ(cmp.steps_compared, a.trace.size());
+  EXPECT_EQ(cmp.steps_mismatched, 0u) << "first mismatch at step " << cmp.first_mismatch;
+  const auto& st = link->stats();
+  EXPECT_EQ(st.requests, a.trace.size());
+  EXPECT_EQ(st.answered, st.requests);
+  EXPECT_EQ(st.fallbacks(), 0u);
+  EXPECT_EQ(st.stale, 0u);
+  // Only the first request carries t_prev (the plant's initial torques; the board holds zeros).
+  EXPECT_EQ(st.long_requests, 1u);
+  // Latency at 921,600 baud: 30 + 15 characters of 10 bits (first request bit to last response
+  // bit) plus the board's processing, under 500 us; deterministic, so min = max for the short
+  // requests (the first, long request is 9 characters longer).
+  ASSERT_GT(st.latency_count, 0u);
+  const double char_us = 1e6 * hl::kBitsPerChar / static_cast<double>(hl::kBaudFast);
+  EXPECT_LT(st.latency_us_min, 500.0);
+  EXPECT_GT(st.latency_us_min, (hl::kRequestFrameBytes + hl::kResponseFrameBytes) * char_us * 0.99);
+  EXPECT_LT(st.latency_us_max, st.latency_us_min + 9 * char_us * 1.01 + 1.0);
+}
+
+TEST(RtlBoard, FaultCampaignEveryGoodRequestAnsweredNoReplyToCorruptedOnes) {
+  // A short campaign (the full one, 1e6 random bytes and 1e5 corrupted frames, is tva_link_faults
+  // in scripts/run.sh) at 6,250,000 baud.
+  rtl::FaultCampaignConfig cfg;
+  cfg.random_bytes = 10'000;
+  cfg.corrupted_frames = 800;
+  cfg.seed = 3;
+  const rtl::FaultCampaignResult r = rtl::run_fault_campaign(cfg);
+  EXPECT_EQ(r.random_bytes, cfg.random_bytes);
+  EXPECT_EQ(r.corrupted_frames, cfg.corrupted_frames);
+  EXPECT_GT(r.good_requests, 150u);
+  EXPECT_EQ(r.unanswered, 0u);
+  EXPECT_EQ(r.unexpected_replies, 0u);
+  EXPECT_EQ(r.torque_mismatches, 0u);
+  EXPECT_EQ(r.solved + r.refused, r.good_requests);
+  // Back-to-back good requests at this rate arrive while the previous solve's response is still
+  // going out: some are refused (explicitly, with their sequence number), none lost.
+  EXPECT_GT(r.refused, 0u);
+  EXPECT_GT(r.solved, r.refused);
+  EXPECT_LE(r.max_abs_torque, hls::kVp.te_max);
+  EXPECT_TRUE(r.passed());
+}
+
+TEST(RtlBoard, BreakClearsTheBoardLikeAReset) {
+  // Two boards: one solves A then (break) B, the other solves B fresh: B's answers are equal.
+  std::mt19937_64 g(5);
+  const hls::FxRequest qa = random_request(g), qb = random_request(g);
+  auto solve_on = [](rtl::SimBoardTransport& tr, std::uint8_t seq, const hls::FxRequest& q) {
+    tr.write(request_frame(seq, q));
+    hl::FrameParser p(hl::kResponsePayloadBytes);
+    for (int k = 0; k < 200; ++k) {
+      for (auto b : tr.read(2000.0)) {
+        if (auto f = p.push(b)) return *f;
+      }
+    }
+    return hl::Frame{};
+  };
+  rtl::SimBoardTransport t1(hl::kBaudBringUp), t2(hl::kBaudBringUp);
+  const auto a1 = solve_on(t1, 1, qa);
+  t1.clear_board();
+  const auto b1 = solve_on(t1, 2, qb);
+  const auto b2 = solve_on(t2, 2, qb);
+  ASSERT_EQ(b1.payload.size(), static_cast<std::size_t>(hl::kResponsePayloadBytes));
+  EXPECT_EQ(b1, b2);
+  // Without the break the second answer differs (warm start, random lanes, previous command).
+  rtl::SimBoardTransport t3(hl::kBaudBringUp);
+  solve_on(t3, 1, qa);
+  const auto b3 = solve_on(t3, 2, qb);
+  EXPECT_NE(b3, b2);
+  EXPECT_EQ(a1.seq, 1);
+}
+
+TEST(RtlBoard, DeadlineFallsBackToScaAndStaleAnswersAreDropped) {
+  // A deadline shorter than the loop: every request times out and falls back to SCA; each late
+  // answer arrives during the next exchange with an old sequence number and is dropped; every
+  // request after a fallback carries t_prev (long form).
+  auto link = std::make_unique<link::LinkAllocator>(
+      "mpc_rtl", std::make_unique<rtl::SimBoardTransport>(hl::kBaudFast),
+      0.5 * link::nominal_loop_us(hl::kBaudFast));
+  Scenario sc = scenario_by_name("dlc_mu0.8_80kmh");
+  sc.duration = 0.2;
+  const RunResult r = run_with(sc, *link);
+  const auto& st = link->stats();
+  EXPECT_EQ(st.requests, r.trace.size());
+  EXPECT_EQ(st.timeouts, st.requests);
+  EXPECT_EQ(st.answered, 0u);
+  // Late answers arrive with old sequence numbers (the requests queue up behind each other on
+  // the line, so not all of them are answered within the run).
+  EXPECT_GT(st.stale, 0u);
+  EXPECT_LT(st.stale, st.requests);
+  EXPECT_EQ(st.long_requests, st.requests);
+  // The fallback torques are SCA's.
+  ScaAllocator sca(hls::kVp);
+  const RunResult s = run_with(sc, sca);
+  EXPECT_EQ(compare_torques(r.trace, s.trace).steps_mismatched, 0u);
+}
+
+}  // namespace
