@@ -15,6 +15,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TVA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TVA_BUILD_RTL "Build the RTL (generated package, Verilator models) and its tests" ON)
+# The programs (tva_sim, tva_report, benchmarks, sweeps, the fuzz target): no test needs them
+# except where noted; the sanitizer configuration of scripts/test.sh leaves them out.
+option(TVA_BUILD_TOOLS "Build the programs and long-run tools, not only libraries and tests" ON)
 if(TVA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

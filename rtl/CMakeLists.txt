@@ -109,6 +109,9 @@ function(tva_rtl_models_build)
         TOP_MODULE ${_top}
         PREFIX V${_top}
         ${_trace}
+        # The "slow" code (construction, trace declarations) runs once: compiled without
+        # optimisation it costs nothing at run time and a third of the models' compile time.
+        OPT_SLOW -O0
         VERILATOR_ARGS -Wall -Wno-fatal -O3 --x-assign fast --x-initial fast -I${TVA_RTL_GEN_DIR})
     endforeach()
     if(NOT _tops)

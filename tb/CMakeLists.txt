@@ -27,6 +27,7 @@ if(TARGET tva_tb_rtl)
 endif()
 
 # Programs land in <build>/tb/ (scripts/run.sh calls build/tb/tva_report).
+if(TVA_BUILD_TOOLS)
 add_executable(tva_sim apps/tva_sim.cpp apps/cli.cpp)
 target_link_libraries(tva_sim PRIVATE tva_tb tva_warnings)
 if(TARGET tva_tb_rtl)
@@ -38,12 +39,13 @@ add_executable(tva_report apps/tva_report.cpp apps/cli.cpp)
 target_link_libraries(tva_report PRIVATE tva_tb tva_warnings)
 target_compile_definitions(tva_report PRIVATE
   TVA_DEFAULT_REPORT_DIR="${PROJECT_BINARY_DIR}/report")
+endif()
 
 # link/: the virtual RS232 line, the pty bridge and the serial port (tva_tb_link).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/link/CMakeLists.txt)
   add_subdirectory(link)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(TVA_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

@@ -7,4 +7,6 @@ target_include_directories(tva_hls_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(tva_hls_alloc PUBLIC tva_hls_types tva_hls_rng tva_alloc PRIVATE tva_warnings)
 
 # The word-length sweep (a long run, not a test): tools/README.md.
-add_subdirectory(tools)
+if(TVA_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()

@@ -8,5 +8,7 @@ target_link_libraries(tva_hls_uart INTERFACE tva_hls_types tva_alloc)
 target_compile_features(tva_hls_uart INTERFACE cxx_std_20)
 
 # Baud-mismatch margin of the receiver model (a long run, not a test): README.md.
-add_executable(tva_uart_margin tools/tva_uart_margin.cpp)
-target_link_libraries(tva_uart_margin PRIVATE tva_hls_uart tva_warnings)
+if(TVA_BUILD_TOOLS)
+  add_executable(tva_uart_margin tools/tva_uart_margin.cpp)
+  target_link_libraries(tva_uart_margin PRIVATE tva_hls_uart tva_warnings)
+endif()

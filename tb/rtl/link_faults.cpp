@@ -26,22 +26,6 @@ namespace {
 namespace hl = hls::link;
 using C = hls::FxConfig;
 
-// Requests in the closed loop's ranges (random straight and cornering states).
-hls::FxRequest random_request(std::mt19937_64& g) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  AllocRequest r;
-  for (int i = 0; i < kWheels; ++i) {
-    r.kappa[i] = 0.03 * u(g);
-    r.fz[i] = 3500.0 + 2000.0 * u(g);
-    r.t_prev[i] = 0.0;
-  }
-  r.mu = 0.55 + 0.3 * u(g);
-  r.v = 22.0 + 8.0 * u(g);
-  r.mz_ref = 2500.0 * u(g);
-  r.tt = 900.0 * u(g);
-  return hls::quantise_request<C>(r);
-}
-
 // The board as the C simulation sees it: a PSO-MPC state and the previous command it holds.
 struct BoardModel {
   hls::PsoMpc core;
@@ -80,7 +64,7 @@ class Campaign {
     return hl::encode_frame(p.seq, payload);
   }
   Pending next_good() {
-    Pending p{static_cast<std::uint8_t>(seq_++), random_request(g_)};
+    Pending p{static_cast<std::uint8_t>(seq_++), random_link_request(g_)};
     ++res_.good_requests;
     return p;
   }
@@ -186,7 +170,7 @@ class Campaign {
           sent.push_back(p);
           continue;
         }
-        Pending p{static_cast<std::uint8_t>(seq_++), random_request(g_)};
+        Pending p{static_cast<std::uint8_t>(seq_++), random_link_request(g_)};
         auto f = good_frame(p);
         const int nbits = 8 * static_cast<int>(f.size());
         const int c = kind(g_);
@@ -233,6 +217,21 @@ class Campaign {
 };
 
 }  // namespace
+
+hls::FxRequest random_link_request(std::mt19937_64& g) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  AllocRequest r;
+  for (int i = 0; i < kWheels; ++i) {
+    r.kappa[i] = 0.03 * u(g);
+    r.fz[i] = 3500.0 + 2000.0 * u(g);
+    r.t_prev[i] = 0.0;
+  }
+  r.mu = 0.55 + 0.3 * u(g);
+  r.v = 22.0 + 8.0 * u(g);
+  r.mz_ref = 2500.0 * u(g);
+  r.tt = 900.0 * u(g);
+  return hls::quantise_request<C>(r);
+}
 
 FaultCampaignResult run_fault_campaign(const FaultCampaignConfig& cfg) {
   if (cfg.good_per_corrupted <= 0.0) throw std::invalid_argument("good_per_corrupted must be > 0");

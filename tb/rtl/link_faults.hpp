@@ -8,7 +8,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
+
+#include "alloc/pso_mpc.hpp"
 
 namespace tva::rtl {
 
@@ -40,5 +43,9 @@ struct FaultCampaignResult {
 };
 
 FaultCampaignResult run_fault_campaign(const FaultCampaignConfig& cfg);
+
+// A quantised request in the closed loop's ranges (random straight and cornering states, t_prev
+// zero): the good requests of the campaign and of the board tests.
+hls::FxRequest random_link_request(std::mt19937_64& g);
 
 }  // namespace tva::rtl

@@ -28,22 +28,6 @@ using namespace tva;
 namespace hl = tva::hls::link;
 using C = hls::FxConfig;
 
-// A realistic quantised request (the closed loop's ranges).
-hls::FxRequest random_request(std::mt19937_64& g) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  AllocRequest r;
-  for (int i = 0; i < kWheels; ++i) {
-    r.kappa[i] = 0.02 * u(g);
-    r.fz[i] = 3500.0 + 1500.0 * u(g);
-    r.t_prev[i] = 300.0 * u(g);
-  }
-  r.mu = 0.55 + 0.25 * u(g);
-  r.v = 20.0 + 5.0 * u(g);
-  r.mz_ref = 1500.0 * u(g);
-  r.tt = 600.0 * u(g);
-  return hls::quantise_request<C>(r);
-}
-
 std::vector<std::uint8_t> request_frame(std::uint8_t seq, const hls::FxRequest& q) {
   const auto p = hl::pack_request(q);
   return hl::encode_frame(seq, p);
@@ -104,7 +88,7 @@ TEST(RtlBoard, FaultCampaignEveryGoodRequestAnsweredNoReplyToCorruptedOnes) {
 TEST(RtlBoard, BreakClearsTheBoardLikeAReset) {
   // Two boards: one solves A then (break) B, the other solves B fresh: B's answers are equal.
   std::mt19937_64 g(5);
-  const hls::FxRequest qa = random_request(g), qb = random_request(g);
+  const hls::FxRequest qa = rtl::random_link_request(g), qb = rtl::random_link_request(g);
   auto solve_on = [](rtl::SimBoardTransport& tr, std::uint8_t seq, const hls::FxRequest& q) {
     tr.write(request_frame(seq, q));
     hl::FrameParser p(hl::kResponsePayloadBytes);
