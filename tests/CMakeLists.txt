@@ -14,7 +14,13 @@ endfunction()
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(alloc)
-add_subdirectory(hls)
+# The ac_int / ac_fixed exhaustive and randomised suites (tests/hls) run in the Release
+# configuration only: under the sanitizers their template-heavy executables take several minutes
+# to compile, and the types' code runs under the sanitizers anyway inside every fixed-point test
+# (hls_rng, hls_alloc, hls_link, hls_uart).
+if(NOT TVA_SANITIZE)
+  add_subdirectory(hls)
+endif()
 add_subdirectory(hls_rng)
 add_subdirectory(hls_alloc)
 foreach(_part hls_uart hls_link tb_link)
