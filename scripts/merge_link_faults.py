@@ -28,7 +28,7 @@ def plot_link(rep, directory):
     except ImportError:
         return None
     rates = link["rates"]
-    fig, ax = plt.subplots(figsize=(7.5, 2.6))
+    fig, ax = plt.subplots(figsize=(7.5, 3.0))
     for i, r in enumerate(rates):
         req, solve, resp = r["frame_time_us"], r["solve_us"], r["response_frame_time_us"]
         meas = r.get("loop_latency_us", req + resp)
@@ -43,12 +43,13 @@ def plot_link(rep, directory):
     ax.set_yticks(range(len(rates)))
     ax.set_yticklabels([f"{r['baud']:,.0f} baud" for r in rates])
     ax.set_xscale("log")
-    ax.set_xlim(50, 30000)
+    ax.set_xlim(50, 60000)
+    ax.set_ylim(-0.55, len(rates) - 0.45)
     ax.axvline(10000, color="k", lw=1, ls="--")
-    ax.text(10000 * 0.97, len(rates) - 0.55, "control period 10 ms", ha="right", fontsize=8)
+    ax.text(10000 * 0.95, -0.45, "control period 10 ms", ha="right", va="bottom", fontsize=8)
     ax.axvline(500, color="grey", lw=0.8, ls=":")
     ax.set_xlabel("time from the first request bit [us] (log)")
-    ax.legend(loc="lower right", fontsize=7, frameon=False)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=3, fontsize=7, frameon=False)
     ax.set_title("Loop latency over the serial link: 8N1, request 30 B, response 15 B", fontsize=9)
     fig.tight_layout()
     path = f"{directory}/plot_link.png"
