@@ -28,25 +28,27 @@ def plot_link(rep, directory):
     except ImportError:
         return None
     rates = link["rates"]
+    period = rates[0]["control_period_us"]
     fig, ax = plt.subplots(figsize=(7.5, 3.0))
     for i, r in enumerate(rates):
         req, solve, resp = r["frame_time_us"], r["solve_us"], r["response_frame_time_us"]
         meas = r.get("loop_latency_us", req + resp)
         # the response header overlaps the solve: what is left of the solve after 3 characters
-        char = req / r["request_bytes"]
-        wait = max(0.0, solve - 3 * char)
+        wait = max(0.0, solve - r["header_bytes"] * r["char_time_us"])
         ax.barh(i, req, color="#4477aa", label="request frame" if i == 0 else None)
         ax.barh(i, wait, left=req, color="#ee6677", label="solve not hidden" if i == 0 else None)
         ax.barh(i, resp, left=req + wait, color="#228833", label="response frame" if i == 0 else None)
-        ax.text(meas * 1.02, i, f"{meas:.0f} us measured ({100 * meas / 10000:.1f} % of 10 ms)",
+        ax.text(meas * 1.02, i, f"{meas:.0f} us measured ({r['share_of_control_period_pct']:.1f} % "
+                f"of {period / 1000:g} ms)",
                 va="center", fontsize=8)
     ax.set_yticks(range(len(rates)))
     ax.set_yticklabels([f"{r['baud']:,.0f} baud" for r in rates])
     ax.set_xscale("log")
     ax.set_xlim(50, 60000)
     ax.set_ylim(-0.55, len(rates) - 0.45)
-    ax.axvline(10000, color="k", lw=1, ls="--")
-    ax.text(10000 * 0.95, -0.45, "control period 10 ms", ha="right", va="bottom", fontsize=8)
+    ax.axvline(period, color="k", lw=1, ls="--")
+    ax.text(period * 0.95, -0.45, f"control period {period / 1000:g} ms", ha="right", va="bottom",
+            fontsize=8)
     ax.axvline(500, color="grey", lw=0.8, ls=":")
     ax.set_xlabel("time from the first request bit [us] (log)")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=3, fontsize=7, frameon=False)

@@ -77,7 +77,7 @@ Json link_stats_json(const link::LinkStats& s) {
   j["long_requests"] = static_cast<double>(s.long_requests);
   if (s.latency_count > 0) {
     j["loop_latency_us_min"] = s.latency_us_min;
-    j["loop_latency_us_mean"] = s.latency_us_sum / static_cast<double>(s.latency_count);
+    j["loop_latency_us_mean"] = s.latency_us_mean();
     j["loop_latency_us_max"] = s.latency_us_max;
   }
   return j;
@@ -96,6 +96,9 @@ Json link_rate_json(long long baud, const std::vector<link::LinkStats>& runs) {
   j["frame_time_us"] = hl::kRequestFrameBytes * char_us;
   j["response_frame_time_us"] = hl::kResponseFrameBytes * char_us;
   j["solve_us"] = 1e6 * hls::solve_cycles() / static_cast<double>(hl::kBoardClockHz);
+  j["header_bytes"] = hl::kHeaderBytes;
+  j["char_time_us"] = char_us;
+  j["control_period_us"] = 1e6 * MpcConfig{}.ts;
   double lo = 0, hi = 0, sum = 0;
   std::uint64_t n = 0;
   for (const auto& s : runs) {
@@ -378,8 +381,16 @@ std::string report_markdown(const Json& report) {
           " closed loop, reached bit by bit through the virtual RS232 line (tb/link/line_model)."
           " loop_latency_us is measured on the simulated pins from the first request bit to the"
           " last response bit; frame_time_us is the request frame alone (10-bit characters back to"
-          " back). The character time dominates: 45 characters of 10.85 us at 921,600 baud against"
-          " a 37 us solve.\n\n| baud | request bytes | response bytes | request frame [us] |"
+          " back). The character time dominates: ";
+    {
+      auto num = [&](const char* k) { const Json* v = q->find(k); return v ? v->as_number() : 0.0; };
+      char line[200];
+      std::snprintf(line, sizeof line, "%.0f characters of %.2f us at %.0f baud against a %.0f us solve.",
+                    num("request_bytes") + num("response_bytes"), num("char_time_us"), num("baud"),
+                    num("solve_us"));
+      md << line;
+    }
+    md << "\n\n| baud | request bytes | response bytes | request frame [us] |"
           " solve [us] | loop latency [us] | of the 10 ms period |\n|---|---|---|---|---|---|---|\n";
     if (const Json* rates = q->find("rates"); rates && rates->elements()) {
       for (const Json& r : *rates->elements()) {

@@ -207,7 +207,7 @@ module tva_board_top (
   // ---- control: accept, refuse, respond
   // resp_active_q: a response frame is being sent (from its start to the encoder's idle again).
   // solving_q: the allocator runs for the accepted request. refuse_q: a refusal waits.
-  logic       resp_active_q, solving_q, refuse_q, refusing_q;
+  logic       resp_active_q, solving_q, refuse_q;
   logic [7:0] refuse_seq_q;
   logic       enc_ready, enc_start;
   logic [7:0] enc_seq;
@@ -241,7 +241,6 @@ module tva_board_top (
       resp_active_q <= 1'b0;
       solving_q <= 1'b0;
       refuse_q <= 1'b0;
-      refusing_q <= 1'b0;
       refuse_seq_q <= 8'd0;
       pay_idx_q <= '0;
       resp_q <= '0;
@@ -266,7 +265,6 @@ module tva_board_top (
         pay_idx_q <= '0;
       end else if (start_refusal) begin
         refuse_q <= 1'b0;
-        refusing_q <= 1'b1;
         resp_active_q <= 1'b1;
         resp_full_q <= 1'b1;
         pay_idx_q <= '0;
@@ -280,10 +278,7 @@ module tva_board_top (
         if (!clear) tprev_q <= alloc_tc;
       end
       if (pay_valid && pay_ready) pay_idx_q <= pay_idx_q + 1'b1;
-      if (enc_idle_again) begin
-        resp_active_q <= 1'b0;
-        refusing_q <= 1'b0;
-      end
+      if (enc_idle_again) resp_active_q <= 1'b0;
     end
   end
 
@@ -337,7 +332,7 @@ module tva_board_top (
 
   logic unused_ok;
   assign unused_ok = ^{rx_idle_unused, short_bad_count_unused, long_bad_count_unused, iter_valid_unused, iter_gbest_unused,
-                       iter_cost_unused, unused_payload, refusing_q};
+                       iter_cost_unused, unused_payload};
 endmodule
 
 `default_nettype wire

@@ -174,7 +174,7 @@ int run(int argc, char** argv) {
       link_fast.push_back(link->stats());
       std::fprintf(stderr, "  link vs csim: %zu steps, %zu mismatched; loop %.1f us; fallbacks %llu\n",
                    c.steps_compared, c.steps_mismatched,
-                   link->stats().latency_us_sum / std::max<double>(1.0, static_cast<double>(link->stats().latency_count)),
+                   link->stats().latency_us_mean(),
                    static_cast<unsigned long long>(link->stats().fallbacks()));
     }
 #endif

@@ -55,6 +55,9 @@ struct LinkStats {
   double latency_us_min = 0, latency_us_max = 0, latency_us_sum = 0;  // answered exchanges
   std::uint64_t latency_count = 0;
   std::uint64_t fallbacks() const { return timeouts + refused; }
+  double latency_us_mean() const {
+    return latency_count ? latency_us_sum / static_cast<double>(latency_count) : 0.0;
+  }
 };
 
 class LinkAllocator final : public Allocator {

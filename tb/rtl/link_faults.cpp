@@ -2,8 +2,6 @@
 #include "link_faults.hpp"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <random>
@@ -90,13 +88,6 @@ class Campaign {
   }
   // Matches the responses of a batch against its good requests, in order.
   void check(const std::deque<Pending>& sent, const std::vector<hl::Frame>& got) {
-    if (std::getenv("TVA_LINK_FAULTS_DEBUG")) {
-      std::fprintf(stderr, "clk %llu sent", static_cast<unsigned long long>(tr_.board().cycles()));
-      for (const auto& p : sent) std::fprintf(stderr, " %d", p.seq);
-      std::fprintf(stderr, " got");
-      for (const auto& f : got) std::fprintf(stderr, " %d", f.seq);
-      std::fprintf(stderr, "\n");
-    }
     std::size_t k = 0;
     for (const hl::Frame& f : got) {
       while (k < sent.size() && sent[k].seq != f.seq) {

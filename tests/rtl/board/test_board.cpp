@@ -54,12 +54,14 @@ TEST(RtlBoard, ClosedLoopOverTheLinkEqualsCsimAtEveryStep) {
   EXPECT_EQ(st.long_requests, 1u);
   // Latency at 921,600 baud: 30 + 15 characters of 10 bits (first request bit to last response
   // bit) plus the board's processing, under 500 us; deterministic, so min = max for the short
-  // requests (the first, long request is 9 characters longer).
+  // requests (the first, long request is kRequestTprevFrameBytes - kRequestFrameBytes = 9
+  // characters longer).
   ASSERT_GT(st.latency_count, 0u);
   const double char_us = 1e6 * hl::kBitsPerChar / static_cast<double>(hl::kBaudFast);
   EXPECT_LT(st.latency_us_min, 500.0);
   EXPECT_GT(st.latency_us_min, (hl::kRequestFrameBytes + hl::kResponseFrameBytes) * char_us * 0.99);
-  EXPECT_LT(st.latency_us_max, st.latency_us_min + 9 * char_us * 1.01 + 1.0);
+  const int extra_chars = hl::kRequestTprevFrameBytes - hl::kRequestFrameBytes;
+  EXPECT_LT(st.latency_us_max, st.latency_us_min + extra_chars * char_us * 1.01 + 1.0);
 }
 
 TEST(RtlBoard, FaultCampaignEveryGoodRequestAnsweredNoReplyToCorruptedOnes) {
