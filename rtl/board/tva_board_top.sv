@@ -10,11 +10,10 @@
 // Response timing: SOF, SEQ and LEN go out as soon as a request is accepted, while the
 // allocator solves; STATUS, the torques and the CRC follow the solve.
 // Busy rule: a request frame that completes while a solve or its response is in progress is
-// answered with a refusal (reply code LinkReplyRefused, torques 0) after the current response; one
-// refusal waits at a time, and a further frame arriving while one waits is refused when the slot
-// frees (the slot holds the newest sequence number; the older one is then never answered, which
-// lights the error LED; with frames of 30 bytes and responses of 15 this cannot happen at one baud rate,
-// see README.md).
+// answered with a refusal (reply code LinkReplyRefused, torques 0) after the current response;
+// refusals wait in arrival order in a queue of tva_cfg_pkg::BoardRefusalDepth sequence numbers,
+// sized for request frames back to back at the fastest baud setting (rtl/gen/emit_link.cpp); a
+// frame that finds the queue full is never answered and lights the error LED (README.md).
 // Clear: a break on the line (held low for longer than a character) clears the allocator (the
 // random lanes and warm start, PsoMpcT::reset()) and the board's previous command, as a reset
 // does; the host sends one before a run.
@@ -206,9 +205,15 @@ module tva_board_top (
 
   // ---- control: accept, refuse, respond
   // resp_active_q: a response frame is being sent (from its start to the encoder's idle again).
-  // solving_q: the allocator runs for the accepted request. refuse_q: a refusal waits.
-  logic       resp_active_q, solving_q, refuse_q;
-  logic [7:0] refuse_seq_q;
+  // solving_q: the allocator runs for the accepted request. refuse_n_q refusals wait, the oldest
+  // at refuse_seq_q[0 +: 8].
+  localparam int RefD = tva_cfg_pkg::BoardRefusalDepth;
+  localparam int RefCntW = $clog2(RefD + 1);
+  logic       resp_active_q, solving_q, refuse_waiting;
+  logic [RefCntW-1:0] refuse_n_q, refuse_n_d;
+  logic [RefD*8-1:0]  refuse_seq_q, refuse_seq_d;
+  logic       refuse_push;
+  logic [7:0] refuse_push_seq;
   logic       enc_ready, enc_start;
   logic [7:0] enc_seq;
   logic       pay_valid, pay_ready;
@@ -217,17 +222,37 @@ module tva_board_top (
   logic [RespBytes*8-1:0] resp_q;  // payload of the response being sent
   logic       resp_full_q;         // resp_q holds the whole payload (solve done, or a refusal)
   logic       accept;
-  logic       refused_lost;  // a waiting refusal replaced by a newer one (never answered)
+  logic       refused_lost;  // a refusal that found the queue full (never answered)
   // A request is accepted only when nothing is in progress (the encoder idle and no solve).
   assign accept = req_frame && !resp_active_q && !solving_q && enc_ready && alloc_ready;
   assign alloc_valid = accept;
   assign tprev_in = (accept && req_long) ? long_tprev : tprev_q;
-  assign refused_lost = (req_frame && !accept && refuse_q) || (both_frames && refuse_q);
-  // The encoder starts for an accepted request, or for a waiting refusal when idle.
+  // A frame that cannot be taken now waits as a refusal; where a short and a long frame complete
+  // at one edge the long one is taken or refused and the short one is refused (if both are
+  // refused, the short one is lost: CRC-improbable).
+  assign refuse_push = (req_frame && !accept) || (both_frames && accept);
+  assign refuse_push_seq = (req_frame && !accept) ? req_seq : short_seq;
+  assign refuse_waiting = refuse_n_q != '0;
+  // The encoder starts for an accepted request, or for the oldest waiting refusal when idle.
   logic start_refusal;
-  assign start_refusal = refuse_q && !resp_active_q && !solving_q && enc_ready && !accept;
+  assign start_refusal = refuse_waiting && !resp_active_q && !solving_q && enc_ready && !accept;
   assign enc_start = accept || start_refusal;
-  assign enc_seq = accept ? req_seq : refuse_seq_q;
+  assign enc_seq = accept ? req_seq : refuse_seq_q[0 +: 8];
+  assign refused_lost = (refuse_push && refuse_n_q == RefCntW'(RefD) && !start_refusal)
+                      || (both_frames && !accept);
+  // The queue: pop the oldest with start_refusal, push the newest behind the others.
+  always_comb begin
+    refuse_seq_d = refuse_seq_q;
+    refuse_n_d = refuse_n_q;
+    if (start_refusal) begin
+      refuse_seq_d = refuse_seq_q >> 8;
+      refuse_n_d = refuse_n_q - RefCntW'(1);
+    end
+    if (refuse_push && refuse_n_d != RefCntW'(RefD)) begin
+      refuse_seq_d[refuse_n_d*8 +: 8] = refuse_push_seq;
+      refuse_n_d = refuse_n_d + RefCntW'(1);
+    end
+  end
   assign pay_valid = resp_active_q && resp_full_q && (pay_idx_q < ($clog2(RespBytes+1))'(RespBytes));
   assign pay_byte = 8'(resp_q >> {pay_idx_q, 3'b000});
 
@@ -240,23 +265,16 @@ module tva_board_top (
     if (!rst_n) begin
       resp_active_q <= 1'b0;
       solving_q <= 1'b0;
-      refuse_q <= 1'b0;
-      refuse_seq_q <= 8'd0;
+      refuse_n_q <= '0;
+      refuse_seq_q <= '0;
       pay_idx_q <= '0;
       resp_q <= '0;
       resp_full_q <= 1'b0;
       tprev_q <= '0;
     end else begin
       if (clear) tprev_q <= '0;
-      // a frame that cannot be taken now waits as a refusal (the newest one)
-      if (req_frame && !accept) begin
-        refuse_q <= 1'b1;
-        refuse_seq_q <= req_seq;
-      end
-      if (both_frames && accept) begin
-        refuse_q <= 1'b1;
-        refuse_seq_q <= short_seq;
-      end
+      refuse_n_q <= refuse_n_d;
+      refuse_seq_q <= refuse_seq_d;
       if (accept) begin
         if (req_long) tprev_q <= long_tprev;
         solving_q <= 1'b1;
@@ -264,7 +282,6 @@ module tva_board_top (
         resp_full_q <= 1'b0;
         pay_idx_q <= '0;
       end else if (start_refusal) begin
-        refuse_q <= 1'b0;
         resp_active_q <= 1'b1;
         resp_full_q <= 1'b1;
         pay_idx_q <= '0;

@@ -142,6 +142,7 @@ void emit_config(SvEmitter& e) {
 
   e.section("schedule (hls/alloc/cycle_model.hpp)");
   e.int_param("EvalLatency", C::eval_latency, "L: evaluator pipeline stages");
+  e.int_param("EvalInterval", C::eval_interval, "T: clocks per particle (one horizon step per clock)");
   e.int_param("MulLatency", hls::kMulLatency);
   e.int_param("RecipLatency", hls::kRecipLatency);
   e.int_param("ExpLatency", hls::kExpLatency);

@@ -1,6 +1,7 @@
 // emit_link.cpp - section "link" of tva_cfg_pkg (see sv_emitter.hpp): the serial protocol's
 // framing, field widths and UART timing from hls/link/protocol.hpp, for rtl/uart, rtl/link and
 // rtl/board.
+#include "alloc/cycle_model.hpp"
 #include "link/protocol.hpp"
 #include "sv_emitter.hpp"
 
@@ -37,6 +38,16 @@ void emit_link(SvEmitter& e) {
   e.int_param("UartClocksPerBitBringUp", l::kClocksPerBitBringUp, "3,000,000 baud at 50 MHz");
   e.int_param("UartClocksPerBitMax", l::kClocksPerBitMax, "6,250,000 baud at 50 MHz");
   e.int_param("BoardLedHoldBits", l::kLedHoldBits, "LED event hold: 2^bits clocks");
+  // Refusals that can wait at once (rtl/board/tva_board_top.sv): request frames back to back at
+  // the fastest setting complete at most (S + R) / Q + 1 times while one solve (S clocks) and its
+  // response (R) are in progress (Q: the short request frame), plus one for the edge where a
+  // short and a long frame complete together. While refusals go out (R < Q) the queue shrinks.
+  constexpr long long char_clocks = static_cast<long long>(l::kBitsPerChar) * l::kClocksPerBitMax;
+  constexpr long long solve = hls::solve_cycles();
+  constexpr long long resp = l::kResponseFrameBytes * char_clocks;
+  constexpr long long req = l::kRequestFrameBytes * char_clocks;
+  static_assert(resp < req, "refusals must go out faster than requests arrive");
+  e.int_param("BoardRefusalDepth", (solve + resp) / req + 2, "refusals waiting at once (worst case + 1)");
   e.int_param("UartBitsPerChar", l::kBitsPerChar, "8N1: start, 8 data bits, stop");
   e.int_param("LinkSofIndex", l::kSofIndex, "header byte positions in a frame");
   e.int_param("LinkSeqIndex", l::kSeqIndex);

@@ -1,16 +1,26 @@
 // tva_eval_cost.sv - cost() of hls/alloc/pso_mpc.hpp (eqs. (15)-(24), response form of the
-// prediction, hls/alloc/config.hpp) as a pipeline of five register stages, one plan per clock,
-// bit for bit.
+// prediction, hls/alloc/config.hpp) as a pipeline of five register stages that takes one horizon
+// step of a plan per clock (FxConfig::eval_interval = Horizon clocks per plan), bit for bit.
 //
-// With H = Horizon and the plan u_0 .. u_{H-1} at u_i (u(j, i) at [(j*Wheels + i)*TorqueW +:
-// TorqueW]; sampled at edge k, cost_o valid after edge k + 4):
-//   stage 1  products G_{j-l,i} u_{l,i} (G_0 = Gamma) and M_{j-l,i} u_{l,i}, l <= j; u^2 and
-//            du^2 of every step and wheel and their sums
-//   stage 2  x(k+j+1)_i = X_{j+1,i} + sum_l G_{j-l,i} u_{l,i} and
-//            Mz(k+j+1) = MzX_{j+1} + sum_i sum_l M_{j-l,i} u_{l,i}, exact
+// Use: the steps u_0 .. u_{H-1} of one plan on consecutive clocks, u_j at u_i (wheel i at
+// [i*TorqueW +: TorqueW]) with slice_i = j; a step sampled at edge k has its share of the cost
+// registered after edge k + 4; cost_o holds the plan's cost after the edge that registers step
+// H-1's share (edge k + 4 for step H-1 sampled at edge k) and is don't-care after the others.
+// Steps of one plan must come on consecutive clocks (stage 1 reads the previous clock's step);
+// plans may follow each other back to back or with idle clocks between them.
+//   stage 1  products of step j (two per wheel for x and two for Mz, below); u_j^2 and du_j^2
+//            (du_0 = u_0 - t_prev) and their sums over the wheels
+//   stage 2  x(k+j+1)_i and Mz(k+j+1), exact, from the carry of the previous step; running sums
+//            of u^2 and du^2
 //   stage 3  dead zone d = SlipT(x - klim or x + klim); x(k+H) into XTermT; err = ErrT(Mz_ref - Mz)
-//   stage 4  err^2, d^2, x(k+H)^2 and their sums
-//   stage 5  the weight products and the adder tree into CostT
+//   stage 4  err^2, d^2 and their running sums; x(k+H)^2 front and rear (step H-1)
+//   stage 5  the weight products and the adder tree into CostT (step H-1)
+// Response-form products, balanced over the steps (H = 3): x(k+1) = X_1 + G_0 u_0, x(k+2) = X_2
+// + G_1 u_0 + G_0 u_1, x(k+3) = X_3 + G_2 u_0 + G_1 u_1 + G_0 u_2 (G_0 = Gamma). Step j computes
+// G_0 u_j and one more product: G_1 u_0 (j = 0), G_2 u_0 (j = 1), G_1 u_1 (j = 2); the second
+// product of steps 0 and 1 starts the carry of the next step's sum (X_{j+2} + that product),
+// the one of step 2 joins x(k+3) directly. Mz the same with M_m in place of G_m, summed over
+// the wheels. So every step takes two products per wheel for x and two for Mz.
 // Sums. cost() adds the products one by one into XAccT and MzAccT (AC_SAT at every `+=`); here
 // x and Mz are the exact sums, a few bits wider, which gives the same cost for every model and
 // plan in the types' ranges: the products have the accumulators' LSB, so an addition can only
@@ -18,15 +28,16 @@
 // products (|G u|, |M u| <= 2) leave both the C++ value and the exact one beyond the ranges of
 // SlipT and XTermT (x -+ klim) and of ErrT (Mz_ref - Mz), whose AC_SAT then gives the same
 // value for both. rtl/gen/emit_swarm.cpp checks these bounds at compile time. So the sums are
-// adder trees without a clamp between the additions. The sums of squares wrap modulo 2^W of
-// their C++ types, as `+=` into those types does (they never reach that range), so their order
-// is free too. Datapath registers only (no reset).
+// exact, in any order, without a clamp between the additions. The sums of squares wrap modulo
+// 2^W of their C++ types, as `+=` into those types does (they never reach that range), so their
+// order is free too. Datapath registers only (no reset).
 //
-// Multipliers per plan (Stratix III 18x18 multipliers; the DSP takes the sign per operand):
-// G u 24 (18 b unsigned x 18 b signed), M u 24 (18x18 signed), u^2 12: one each. The squares
-// through their magnitudes (tva_fx_square): du^2 12 (19 b) and d^2 12 (22 b) one each plus
-// shifted adds, x(k+H)^2 4 (29 b) and err^2 3 (30 b) three each. The six weights (18 b package
-// constants) by the sums in 18-bit limbs (tva_mul_limbs): one per limb, 2 to 4 each.
+// Multipliers (Stratix III 18x18 multipliers; the DSP takes the sign per operand), per step:
+// G u 8 (18 b unsigned x 18 b signed), M u 8 (18x18 signed), u^2 4: one each. The squares
+// through their magnitudes (tva_fx_square): du^2 4 (19 b) and d^2 4 (22 b) one each plus
+// shifted adds, err^2 (30 b) three. Per plan (used once every H clocks): x(k+H)^2 4 (29 b) three
+// each; the six weights (18 b package constants) by the sums in 18-bit limbs (tva_mul_limbs):
+// one per limb, 2 to 4 each.
 `default_nettype none
 
 module tva_eval_cost (
@@ -39,7 +50,8 @@ module tva_eval_cost (
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::KlimW-1:0]      klim_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0]    tprev_i,
   input  logic [tva_cfg_pkg::MzW-1:0]                            mzr_i,
-  input  logic [tva_cfg_pkg::Horizon*tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] u_i,
+  input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0]    u_i,      // step slice_i of the plan
+  input  logic [1:0]                                             slice_i,
   output logic [tva_cfg_pkg::CostW-1:0]                          cost_o
 );
   localparam int H = tva_cfg_pkg::Horizon;
@@ -61,8 +73,6 @@ module tva_eval_cost (
   localparam int CostW = tva_cfg_pkg::CostW, CostF = tva_cfg_pkg::CostF;
   localparam int SumU2W = tva_cfg_pkg::SumU2W, SumDu2W = tva_cfg_pkg::SumDu2W;
   localparam int SumSlip2W = tva_cfg_pkg::SumSlip2W, SumErr2W = tva_cfg_pkg::SumErr2W;
-  // Products of step j's terms l = 0 .. j at the triangular index Tri(j) + l, Tri(j) = j (j + 1) / 2.
-  localparam int NTri = H * (H + 1) / 2;
 
   // ---- widths by the ac_fixed result rules (a * b: W1 + W2 bits, F1 + F2 fraction bits, signed
   //      if either is; a +- b: one integer bit more than the wider, max(F1, F2) fraction bits, an
@@ -95,135 +105,157 @@ module tva_eval_cost (
       || tva_cfg_pkg::SumSlip2F != 2 * SlipF || tva_cfg_pkg::SumErr2F != 2 * ErrF) begin : g_bad_sums
     $error("tva_eval_cost: the sums of squares must be exact");
   end
-  if (H < 2 || Wheels != 4) begin : g_bad_shape
-    $error("tva_eval_cost: written for a horizon of at least 2 steps and the wheels FL FR RL RR");
+  if (H != 3 || Wheels != 4) begin : g_bad_shape
+    $error("tva_eval_cost: written for a horizon of 3 steps (the product balance of the banner) and the wheels FL FR RL RR");
+  end
+
+  // ---- the step tag down the pipeline: tag_q[s] = slice of the step registered at stage s + 1
+  localparam int SliceW = 2;
+  logic [SliceW-1:0] tag1_q, tag2_q, tag3_q;
+  always_ff @(posedge clk_i) begin
+    tag1_q <= slice_i;
+    tag2_q <= tag1_q;
+    tag3_q <= tag2_q;
   end
 
   // ================================================================ stage 1
-  // ---- squares of u and du, their sums (carried to stage 5: registered at stages 1 .. 4)
-  logic [SumU2W-1:0] su2_d, su2_q;
-  logic [SumDu2W-1:0] sdu2_d, sdu2_q;
-  // du^2 through its magnitude on one 18x18 multiplier each (tva_fx_square), exact
-  logic [H*Wheels*2*DuW-1:0] dd_all;
-  for (genvar j = 0; j < H; j++) begin : g_du
-    for (genvar i = 0; i < Wheels; i++) begin : g_wheel
-      logic [DuW-1:0] du;
-      if (j == 0) begin : g_first
-        assign du = DuW'($signed(u_i[i*TorqueW +: TorqueW])) - DuW'($signed(tprev_i[i*TorqueW +: TorqueW]));
-      end else begin : g_next
-        assign du = DuW'($signed(u_i[(j*Wheels + i)*TorqueW +: TorqueW]))
-                  - DuW'($signed(u_i[((j-1)*Wheels + i)*TorqueW +: TorqueW]));
-      end
-      tva_fx_square #(.W(DuW)) u_sq_du (.a_i(du), .y_o(dd_all[(j*Wheels + i)*2*DuW +: 2*DuW]));
-    end
+  // The previous clock's step (u_{j-1} of the same plan when slice_i = j > 0).
+  logic [Wheels*TorqueW-1:0] uprev_q;
+  always_ff @(posedge clk_i) uprev_q <= u_i;
+
+  logic first, second;  // step 0, step 1
+  assign first = slice_i == SliceW'(0);
+  assign second = slice_i == SliceW'(1);
+
+  // ---- squares of u and du and their sums over the wheels
+  logic [SumU2W-1:0] su2_d, su2s_q;
+  logic [SumDu2W-1:0] sdu2_d, sdu2s_q;
+  logic [Wheels*2*DuW-1:0] dd_all;
+  for (genvar i = 0; i < Wheels; i++) begin : g_du
+    logic [DuW-1:0] du;
+    logic [TorqueW-1:0] u_before;
+    assign u_before = first ? tprev_i[i*TorqueW +: TorqueW] : uprev_q[i*TorqueW +: TorqueW];
+    assign du = DuW'($signed(u_i[i*TorqueW +: TorqueW])) - DuW'($signed(u_before));
+    // du^2 through its magnitude on one 18x18 multiplier (tva_fx_square), exact
+    tva_fx_square #(.W(DuW)) u_sq_du (.a_i(du), .y_o(dd_all[i*2*DuW +: 2*DuW]));
   end
   always_comb begin
     su2_d = '0;
     sdu2_d = '0;
-    for (int j = 0; j < H; j++) begin
-      for (int i = 0; i < Wheels; i++) begin
-        logic signed [TorqueW-1:0] uk;
-        logic signed [2*TorqueW-1:0] uu;
-        uk = $signed(u_i[(j*Wheels + i)*TorqueW +: TorqueW]);
-        uu = uk * uk;
-        su2_d = su2_d + SumU2W'(uu);
-        sdu2_d = sdu2_d + SumDu2W'(dd_all[(j*Wheels + i)*2*DuW +: 2*DuW]);
-      end
+    for (int i = 0; i < Wheels; i++) begin
+      logic signed [TorqueW-1:0] uk;
+      logic signed [2*TorqueW-1:0] uu;
+      uk = $signed(u_i[i*TorqueW +: TorqueW]);
+      uu = uk * uk;
+      su2_d = su2_d + SumU2W'(uu);
+      sdu2_d = sdu2_d + SumDu2W'(dd_all[i*2*DuW +: 2*DuW]);
     end
   end
-  tva_delay #(.W(SumU2W), .N(4)) u_dly_su2 (.clk_i, .d_i(su2_d), .q_o(su2_q));
-  tva_delay #(.W(SumDu2W), .N(4)) u_dly_sdu2 (.clk_i, .d_i(sdu2_d), .q_o(sdu2_q));
 
-  // ---- products of the response form: gu at [((Tri(j) + l)*Wheels + i)*GuW] = G_{j-l,i} u_{l,i},
-  //      mu at [((Tri(j) + l)*Wheels + i)*MuW] = M_{j-l,i} u_{l,i}
-  logic [NTri*Wheels*GuW-1:0] gu_d, gu_q;
-  logic [NTri*Wheels*MuW-1:0] mu_d, mu_q;
-  for (genvar j = 0; j < H; j++) begin : g_prod
-    localparam int Tri = j * (j + 1) / 2;
-    for (genvar l = 0; l <= j; l++) begin : g_lag
-      localparam int Lag = j - l;
-      for (genvar i = 0; i < Wheels; i++) begin : g_wheel
-        logic [GammaW-1:0] g;
-        logic signed [TorqueW-1:0] u;
-        logic signed [GuW-1:0] pg;
-        logic signed [MuW-1:0] pm;
-        if (Lag == 0) begin : g_gamma
-          assign g = gamma_i[i*GammaW +: GammaW];
-        end else begin : g_gm
-          assign g = gm_i[((Lag-1)*Wheels + i)*GmW +: GmW];
-        end
-        assign u = $signed(u_i[(l*Wheels + i)*TorqueW +: TorqueW]);
-        assign pg = $signed({1'b0, g}) * u;
-        assign pm = $signed(mc_i[(Lag*Wheels + i)*MCoefW +: MCoefW]) * u;
-        assign gu_d[((Tri + l)*Wheels + i)*GuW +: GuW] = pg;
-        assign mu_d[((Tri + l)*Wheels + i)*MuW +: MuW] = pm;
-      end
-    end
+  // ---- products of the response form (banner): pa = G_0 u_j, pb = G_1 u_0 / G_2 u_0 / G_1 u_1;
+  //      qa, qb the same with M_m
+  logic [Wheels*GuW-1:0] pa_d, pb_d, pa_q, pb_q;
+  logic [Wheels*MuW-1:0] qa_d, qb_d, qa_q, qb_q;
+  for (genvar i = 0; i < Wheels; i++) begin : g_prod
+    logic [GammaW-1:0] g_b;
+    logic [MCoefW-1:0] m_b;
+    logic signed [TorqueW-1:0] u_a, u_b;
+    assign u_a = $signed(u_i[i*TorqueW +: TorqueW]);
+    assign u_b = first ? u_a : $signed(uprev_q[i*TorqueW +: TorqueW]);
+    assign g_b = second ? gm_i[(1*Wheels + i)*GmW +: GmW] : gm_i[(0*Wheels + i)*GmW +: GmW];
+    assign m_b = second ? mc_i[(2*Wheels + i)*MCoefW +: MCoefW] : mc_i[(1*Wheels + i)*MCoefW +: MCoefW];
+    assign pa_d[i*GuW +: GuW] = $signed({1'b0, gamma_i[i*GammaW +: GammaW]}) * u_a;
+    assign pb_d[i*GuW +: GuW] = $signed({1'b0, g_b}) * u_b;
+    assign qa_d[i*MuW +: MuW] = $signed(mc_i[(0*Wheels + i)*MCoefW +: MCoefW]) * u_a;
+    assign qb_d[i*MuW +: MuW] = $signed(m_b) * u_b;
   end
   always_ff @(posedge clk_i) begin
-    gu_q <= gu_d;
-    mu_q <= mu_d;
+    pa_q <= pa_d;
+    pb_q <= pb_d;
+    qa_q <= qa_d;
+    qb_q <= qb_d;
+    su2s_q <= su2_d;
+    sdu2s_q <= sdu2_d;
   end
 
   // ================================================================ stage 2: x and Mz, exact
-  // x_q: x(k+j+1)_i at [(j*Wheels + i)*XSumW]; mz_q: Mz(k+j+1) at [j*MzSumW]
-  logic [H*Wheels*XSumW-1:0] x_d, x_q;
-  logic [H*MzSumW-1:0] mz_d, mz_q;
-  for (genvar j = 0; j < H; j++) begin : g_sum
-    localparam int Tri = j * (j + 1) / 2;
-    for (genvar i = 0; i < Wheels; i++) begin : g_x
-      always_comb begin
-        logic signed [XSumW-1:0] acc;
-        acc = XSumW'($signed(xs_i[(j*Wheels + i)*XAccW +: XAccW]));
-        for (int l = 0; l <= j; l++) acc = acc + XSumW'($signed(gu_q[((Tri + l)*Wheels + i)*GuW +: GuW]));
-        x_d[(j*Wheels + i)*XSumW +: XSumW] = acc;
-      end
-    end
+  // x_q: x(k+j+1)_i at [i*XSumW]; mz_q: Mz(k+j+1). The carries hold X_{j+2} + the second
+  // products of step j for step j + 1 (steps 0 and 1).
+  logic first2, last2;
+  assign first2 = tag1_q == SliceW'(0);
+  assign last2 = tag1_q == SliceW'(H - 1);
+  logic [Wheels*XSumW-1:0] x_d, x_q, xc_d, xc_q;
+  logic [MzSumW-1:0] mz_d, mz_q, mzc_d, mzc_q;
+  logic [SumU2W-1:0] su2_acc_d, su2_acc_q;
+  logic [SumDu2W-1:0] sdu2_acc_d, sdu2_acc_q;
+  for (genvar i = 0; i < Wheels; i++) begin : g_x
     always_comb begin
-      logic signed [MzSumW-1:0] acc;
-      acc = MzSumW'($signed(mzx_i[j*MzAccW +: MzAccW]));
-      for (int i = 0; i < Wheels; i++) begin
-        for (int l = 0; l <= j; l++) acc = acc + MzSumW'($signed(mu_q[((Tri + l)*Wheels + i)*MuW +: MuW]));
-      end
-      mz_d[j*MzSumW +: MzSumW] = acc;
+      logic signed [XSumW-1:0] base, nxt;
+      base = first2 ? XSumW'($signed(xs_i[(0*Wheels + i)*XAccW +: XAccW]))
+                    : $signed(xc_q[i*XSumW +: XSumW]);
+      nxt = (tag1_q == SliceW'(0)) ? XSumW'($signed(xs_i[(1*Wheels + i)*XAccW +: XAccW]))
+                                   : XSumW'($signed(xs_i[(2*Wheels + i)*XAccW +: XAccW]));
+      x_d[i*XSumW +: XSumW] = base + XSumW'($signed(pa_q[i*GuW +: GuW]))
+                            + (last2 ? XSumW'($signed(pb_q[i*GuW +: GuW])) : '0);
+      xc_d[i*XSumW +: XSumW] = nxt + XSumW'($signed(pb_q[i*GuW +: GuW]));
     end
   end
+  always_comb begin
+    logic signed [MzSumW-1:0] base, nxt, sa, sb;
+    base = first2 ? MzSumW'($signed(mzx_i[0*MzAccW +: MzAccW])) : $signed(mzc_q);
+    nxt = (tag1_q == SliceW'(0)) ? MzSumW'($signed(mzx_i[1*MzAccW +: MzAccW]))
+                                 : MzSumW'($signed(mzx_i[2*MzAccW +: MzAccW]));
+    sa = '0;
+    sb = '0;
+    for (int i = 0; i < Wheels; i++) begin
+      sa = sa + MzSumW'($signed(qa_q[i*MuW +: MuW]));
+      sb = sb + MzSumW'($signed(qb_q[i*MuW +: MuW]));
+    end
+    mz_d = base + sa + (last2 ? sb : '0);
+    mzc_d = nxt + sb;
+  end
+  assign su2_acc_d = (first2 ? '0 : su2_acc_q) + su2s_q;
+  assign sdu2_acc_d = (first2 ? '0 : sdu2_acc_q) + sdu2s_q;
   always_ff @(posedge clk_i) begin
     x_q <= x_d;
+    xc_q <= xc_d;
     mz_q <= mz_d;
+    mzc_q <= mzc_d;
+    su2_acc_q <= su2_acc_d;
+    sdu2_acc_q <= sdu2_acc_d;
   end
+  // the sums of u^2 and du^2 (complete after step H-1) to stage 5
+  logic [SumU2W-1:0] su2_q;
+  logic [SumDu2W-1:0] sdu2_q;
+  tva_delay #(.W(SumU2W), .N(2)) u_dly_su2 (.clk_i, .d_i(su2_acc_q), .q_o(su2_q));
+  tva_delay #(.W(SumDu2W), .N(2)) u_dly_sdu2 (.clk_i, .d_i(sdu2_acc_q), .q_o(sdu2_q));
 
   // ================================================================ stage 3
-  // dz_q: d of step j wheel i at [(j*Wheels + i)*SlipW]; x3_q: x(k+H) of wheel i as XTermT at
-  // [i*XTermW]; err_q: ErrT(Mz_ref - Mz(k+j+1)) at [j*ErrW]
-  logic [H*Wheels*SlipW-1:0] dz_d, dz_q;
+  // dz_q: d of wheel i at [i*SlipW]; x3_q: x(k+H) of wheel i as XTermT at [i*XTermW] (step
+  // H-1); err_q: ErrT(Mz_ref - Mz(k+j+1))
+  logic [Wheels*SlipW-1:0] dz_d, dz_q;
   logic [Wheels*XTermW-1:0] x3_d, x3_q;
-  logic [H*ErrW-1:0] err_d, err_q;
-  for (genvar j = 0; j < H; j++) begin : g_step
-    // dead zone of eq. (18): d = x - klim if that is > 0, x + klim if that is < 0, else 0
-    for (genvar i = 0; i < Wheels; i++) begin : g_dz
-      logic signed [DzW-1:0] xa, ka, up, lo, sel;
-      logic [SlipW-1:0] dq;
-      assign xa = DzW'($signed(x_q[(j*Wheels + i)*XSumW +: XSumW])) <<< (DzF - XAccF);
-      assign ka = $signed(DzW'(klim_i[i*KlimW +: KlimW])) <<< (DzF - KlimF);
-      assign up = xa - ka;
-      assign lo = xa + ka;
-      assign sel = (lo < 0) ? lo : up;
-      tva_fx_quant #(.InW(DzW), .InF(DzF), .InS(1'b1), .OutW(SlipW), .OutF(SlipF), .OutS(1'b1),
-                       .Round(1), .Sat(1'b1)) u_q_d (.a_i(sel), .y_o(dq));
-      assign dz_d[(j*Wheels + i)*SlipW +: SlipW] = ((lo < 0) || (up > 0)) ? dq : '0;
-    end
-    logic signed [EW-1:0] e_full;
-    assign e_full = (EW'($signed(mzr_i)) <<< (EF - MzF))
-                  - (EW'($signed(mz_q[j*MzSumW +: MzSumW])) <<< (EF - MzAccF));
-    tva_fx_quant #(.InW(EW), .InF(EF), .InS(1'b1), .OutW(ErrW), .OutF(ErrF), .OutS(1'b1),
-                     .Round(1), .Sat(1'b1)) u_q_err (.a_i(e_full), .y_o(err_d[j*ErrW +: ErrW]));
-  end
-  for (genvar i = 0; i < Wheels; i++) begin : g_x3
+  logic [ErrW-1:0] err_d, err_q;
+  // dead zone of eq. (18): d = x - klim if that is > 0, x + klim if that is < 0, else 0
+  for (genvar i = 0; i < Wheels; i++) begin : g_dz
+    logic signed [DzW-1:0] xa, ka, up, lo, sel;
+    logic [SlipW-1:0] dq;
+    assign xa = DzW'($signed(x_q[i*XSumW +: XSumW])) <<< (DzF - XAccF);
+    assign ka = $signed(DzW'(klim_i[i*KlimW +: KlimW])) <<< (DzF - KlimF);
+    assign up = xa - ka;
+    assign lo = xa + ka;
+    assign sel = (lo < 0) ? lo : up;
+    tva_fx_quant #(.InW(DzW), .InF(DzF), .InS(1'b1), .OutW(SlipW), .OutF(SlipF), .OutS(1'b1),
+                     .Round(1), .Sat(1'b1)) u_q_d (.a_i(sel), .y_o(dq));
+    assign dz_d[i*SlipW +: SlipW] = ((lo < 0) || (up > 0)) ? dq : '0;
     tva_fx_quant #(.InW(XSumW), .InF(XAccF), .InS(1'b1), .OutW(XTermW), .OutF(XTermF), .OutS(1'b1),
                      .Round(1), .Sat(1'b1))
-      u_q_x3 (.a_i(x_q[((H-1)*Wheels + i)*XSumW +: XSumW]), .y_o(x3_d[i*XTermW +: XTermW]));
+      u_q_x3 (.a_i(x_q[i*XSumW +: XSumW]), .y_o(x3_d[i*XTermW +: XTermW]));
   end
+  logic signed [EW-1:0] e_full;
+  assign e_full = (EW'($signed(mzr_i)) <<< (EF - MzF)) - (EW'($signed(mz_q)) <<< (EF - MzAccF));
+  tva_fx_quant #(.InW(EW), .InF(EF), .InS(1'b1), .OutW(ErrW), .OutF(ErrF), .OutS(1'b1),
+                   .Round(1), .Sat(1'b1)) u_q_err (.a_i(e_full), .y_o(err_d));
   always_ff @(posedge clk_i) begin
     dz_q <= dz_d;
     x3_q <= x3_d;
@@ -231,28 +263,22 @@ module tva_eval_cost (
   end
 
   // ================================================================ stage 4
-  // the sums of err^2 and d^2; x(k+H)^2 front and rear
+  // running sums of err^2 and d^2 (complete after step H-1); x(k+H)^2 front and rear
+  logic first4;
+  assign first4 = tag3_q == SliceW'(0);
   logic [SumErr2W-1:0] se2_d, se2_q;
   logic [SumSlip2W-1:0] sd2_d, sd2_q;
   // the squares through their magnitudes on 18x18 multipliers (tva_fx_square), exact
-  logic [H*2*ErrW-1:0] ee_all;
-  logic [H*Wheels*2*SlipW-1:0] d2_all;
-  for (genvar j = 0; j < H; j++) begin : g_sq
-    tva_fx_square #(.W(ErrW)) u_sq_e (.a_i(err_q[j*ErrW +: ErrW]), .y_o(ee_all[j*2*ErrW +: 2*ErrW]));
-    for (genvar i = 0; i < Wheels; i++) begin : g_wheel
-      tva_fx_square #(.W(SlipW)) u_sq_d (.a_i(dz_q[(j*Wheels + i)*SlipW +: SlipW]),
-                                         .y_o(d2_all[(j*Wheels + i)*2*SlipW +: 2*SlipW]));
-    end
+  logic [2*ErrW-1:0] ee;
+  logic [Wheels*2*SlipW-1:0] d2_all;
+  tva_fx_square #(.W(ErrW)) u_sq_e (.a_i(err_q), .y_o(ee));
+  for (genvar i = 0; i < Wheels; i++) begin : g_sq
+    tva_fx_square #(.W(SlipW)) u_sq_d (.a_i(dz_q[i*SlipW +: SlipW]), .y_o(d2_all[i*2*SlipW +: 2*SlipW]));
   end
   always_comb begin
-    se2_d = '0;
-    sd2_d = '0;
-    for (int j = 0; j < H; j++) begin
-      se2_d = se2_d + SumErr2W'(ee_all[j*2*ErrW +: 2*ErrW]);
-      for (int i = 0; i < Wheels; i++) begin
-        sd2_d = sd2_d + SumSlip2W'(d2_all[(j*Wheels + i)*2*SlipW +: 2*SlipW]);
-      end
-    end
+    se2_d = (first4 ? '0 : se2_q) + SumErr2W'(ee);
+    sd2_d = first4 ? '0 : sd2_q;
+    for (int i = 0; i < Wheels; i++) sd2_d = sd2_d + SumSlip2W'(d2_all[i*2*SlipW +: 2*SlipW]);
   end
   logic [2*XTermW-1:0] sq_fl, sq_fr, sq_rl, sq_rr;
   logic signed [TermW-1:0] tf_d, tr_d, tf_q, tr_q;

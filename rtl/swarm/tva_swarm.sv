@@ -11,19 +11,23 @@
 // iteration's global best (iter_gbest_o, iter_cost_o) is final.
 //
 // Schedule (the edge that samples start_i is edge 1; slot s = 0 .. IterationCycles - 1 of
-// iteration it = 0 .. Iterations is edge 2 + it IterationCycles + s):
-//   slot p < P         particle p enters the evaluator (it = 0: random or warm-start position;
-//                      it > 0: MOVE from x, v, xb read one edge earlier and the gbest position of
-//                      iteration it - 1); the lanes advance.
-//   slot p + L - 2     fb[p] is read (registered) for the compare.
-//   slot p + L - 1     the evaluator's output of particle p (latency L - 1) is compared and
-//                      written: x, v always; fb, xb, ub if it = 0 or cost < fb[p]; the running
-//                      gbest (first particle, then strict <) in particle order. This is the
-//                      L-th stage of the cycle model.
-//   slot P + L - 2     last write; the iteration's gbest is final (iter_valid_o after it).
-//   slot P + L - 1     the running gbest position becomes the one the next iteration's moves see
-//                      (double buffer: moves of an iteration never see its own running gbest);
-//                      x, v, xb of particle 0 are read. Last iteration: ub[gbest] is read.
+// iteration it = 0 .. Iterations is edge 2 + it IterationCycles + s; T = EvalInterval, the
+// evaluator's clocks per particle, one horizon step each):
+//   slots T p .. T p + T - 1
+//                      particle p enters the evaluator, step j at slot T p + j (it = 0: random
+//                      or warm-start position; it > 0: MOVE from x, v, xb read one edge earlier
+//                      and the gbest position of iteration it - 1); the lanes advance after the
+//                      last step; x, v, xb of particle p + 1 are read at it.
+//   slot T p + T + L - 3   fb[p] is read (registered) for the compare.
+//   slot T p + T + L - 2   the evaluator's output of particle p (its last step, latency L - 1)
+//                      is compared and written: x, v always; fb, xb, ub if it = 0 or cost <
+//                      fb[p]; the running gbest (first particle, then strict <) in particle
+//                      order. This is the L-th stage of the cycle model.
+//   slot T P + L - 2   last write; the iteration's gbest is final (iter_valid_o after it).
+//   slot T P + L - 1   the running gbest position becomes the one the next iteration's moves
+//                      see (double buffer: moves of an iteration never see its own running
+//                      gbest); x, v, xb of particle 0 are read. Last iteration: ub[gbest] is
+//                      read.
 //   then one edge: tc_o <= step 0 of ub[gbest], done_o, has_prev <= 1. FinalCycles = 2 counts
 //   the start edge and this output edge.
 //
@@ -64,7 +68,8 @@ module tva_swarm (
   localparam int L = tva_cfg_pkg::EvalLatency;
   localparam int H = tva_cfg_pkg::Horizon;
   localparam int PIdxW = $clog2(P);
-  localparam int Cycles = tva_cfg_pkg::IterationCycles;  // P + L
+  localparam int T = tva_cfg_pkg::EvalInterval;
+  localparam int Cycles = tva_cfg_pkg::IterationCycles;  // T P + L
   localparam int SlotW = $clog2(Cycles);
   localparam int ItW = $clog2(tva_cfg_pkg::Iterations + 1);
   localparam int PosVecW = tva_cfg_pkg::Dims * tva_cfg_pkg::PosW;
@@ -75,15 +80,17 @@ module tva_swarm (
   localparam int CostW = tva_cfg_pkg::CostW;
 
   localparam logic [SlotW-1:0] SlotLast = SlotW'(Cycles - 1);
-  localparam logic [SlotW-1:0] SlotIterDone = SlotW'(P + L - 2);  // last write of an iteration
-  localparam logic [SlotW-1:0] SlotFbFirst = SlotW'(L - 2);       // fb[0] read
-  localparam logic [SlotW-1:0] SlotFbLast = SlotW'(P + L - 3);    // fb[P - 1] read
+  localparam logic [SlotW-1:0] SlotIterDone = SlotW'(T * P + L - 2);  // last write of an iteration
+  localparam logic [SlotW-1:0] SlotFeedEnd = SlotW'(T * P);           // first slot after the feed
+  localparam int SliceW = 2;
+  localparam logic [SliceW-1:0] SliceLast = SliceW'(T - 1);
   localparam logic [ItW-1:0] ItLast = ItW'(tva_cfg_pkg::Iterations);
 
-  // The schedule needs an iteration of P + L slots and at least two particles (particle p is read
-  // for the next iteration after its write in this one); three coordinates per step.
-  if (Cycles != P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H) begin : g_bad_schedule
-    $error("tva_swarm: IterationCycles = Particles + EvalLatency, Particles >= 2, Dims = 3 Horizon");
+  // The schedule needs an iteration of T P + L slots and at least two particles (particle p is
+  // read for the next iteration after its write in this one); three coordinates per step, one
+  // step per clock.
+  if (Cycles != T * P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H || T != H || T > 4) begin : g_bad_schedule
+    $error("tva_swarm: IterationCycles = EvalInterval Particles + EvalLatency, Particles >= 2, Dims = 3 Horizon, EvalInterval = Horizon");
   end
 
   // Evaluator modes (tva_pso_eval in_mode_i).
@@ -100,6 +107,8 @@ module tva_swarm (
   typedef enum logic [1:0] {StIdle, StRun, StOut} state_e;
   state_e state_d, state_q;
   logic [SlotW-1:0] slot_d, slot_q;
+  logic [PIdxW-1:0] pid_d, pid_q;    // the particle fed at this slot (slot < T P)
+  logic [SliceW-1:0] sl_d, sl_q;     // its step
   logic [ItW-1:0] it_d, it_q;
   logic has_prev_d, has_prev_q;
   logic done_d, done_q;
@@ -108,6 +117,8 @@ module tva_swarm (
   always_comb begin
     state_d = state_q;
     slot_d = slot_q;
+    pid_d = pid_q;
+    sl_d = sl_q;
     it_d = it_q;
     done_d = 1'b0;
     iter_valid_d = 1'b0;
@@ -116,13 +127,25 @@ module tva_swarm (
         if (start_i) begin
           state_d = StRun;
           slot_d = '0;
+          pid_d = '0;
+          sl_d = '0;
           it_d = '0;
         end
       end
       StRun: begin
         iter_valid_d = slot_q == SlotIterDone;
+        if (slot_q < SlotFeedEnd) begin
+          if (sl_q == SliceLast) begin
+            sl_d = '0;
+            pid_d = pid_q + PIdxW'(1);
+          end else begin
+            sl_d = sl_q + SliceW'(1);
+          end
+        end
         if (slot_q == SlotLast) begin
           slot_d = '0;
+          pid_d = '0;
+          sl_d = '0;
           if (it_q == ItLast) state_d = StOut;
           else it_d = it_q + ItW'(1);
         end else begin
@@ -143,6 +166,8 @@ module tva_swarm (
     if (!rst_ni) begin
       state_q <= StIdle;
       slot_q <= '0;
+      pid_q <= '0;
+      sl_q <= '0;
       it_q <= '0;
       has_prev_q <= 1'b0;
       done_q <= 1'b0;
@@ -150,6 +175,8 @@ module tva_swarm (
     end else begin
       state_q <= state_d;
       slot_q <= slot_d;
+      pid_q <= pid_d;
+      sl_q <= sl_d;
       it_q <= it_d;
       has_prev_q <= has_prev_d;
       done_q <= done_d;
@@ -187,13 +214,19 @@ module tva_swarm (
   logic [CostW-1:0] fg_run_q;
   logic [PosVecW-1:0] gpos_run_q;
 
+  logic next_valid;
+  logic [PIdxW-1:0] next_idx;
+  logic feeding;
+  assign feeding = running && slot_q < SlotFeedEnd;
   always_comb begin
-    // Particle p + 1 at slot p (p < P - 1), particle 0 at the last slot; only where a MOVE
-    // follows (iteration 0 does not read positions).
-    pt_raddr = slot_q == SlotLast ? '0 : PIdxW'(slot_q + SlotW'(1));
-    pt_re = running && (slot_q == SlotLast ? it_q != ItLast : (slot_q < SlotW'(P - 1) && !first_iter));
-    fb_raddr = PIdxW'(slot_q - SlotFbFirst);
-    fb_re = running && !first_iter && slot_q >= SlotFbFirst && slot_q <= SlotFbLast;
+    // Particle p + 1 at the last step of particle p (p < P - 1), particle 0 at the last slot;
+    // only where a MOVE follows (iteration 0 does not read positions).
+    pt_raddr = slot_q == SlotLast ? '0 : pid_q + PIdxW'(1);
+    pt_re = running && (slot_q == SlotLast ? it_q != ItLast
+                        : (feeding && sl_q == SliceLast && pid_q != PIdxW'(P - 1) && !first_iter));
+    // fb[p] one edge before particle p leaves the evaluator
+    fb_raddr = next_idx;
+    fb_re = running && !first_iter && next_valid;
     ub_re = running && it_q == ItLast && slot_q == SlotLast;
   end
 
@@ -221,7 +254,7 @@ module tva_swarm (
   logic [PosVecW-1:0] warm_x;  // a b c per step (Dims = 3 Horizon, tva_pso_eval)
   logic warm_given;
 
-  assign in_idx = slot_q[PIdxW-1:0];
+  assign in_idx = pid_q;
 
   for (genvar j = 0; j < H; j++) begin : g_warm
     localparam int Src = j + 1 < H ? j + 1 : H - 1;  // shifted step of the previous plan
@@ -248,10 +281,10 @@ module tva_swarm (
   logic [PosVecW-1:0] in_x;
   logic [PosVecW-1:0] gpos_cur_d, gpos_cur_q;  // gbest position of the previous iteration
 
-  assign in_valid = running && slot_q < SlotW'(P);
+  assign in_valid = feeding;
   assign in_mode = !first_iter ? ModeMove : (warm_given ? ModeInitGiven : ModeInitRandom);
   assign in_x = first_iter ? warm_x : x_rdata;
-  assign rand_next_o = in_valid;
+  assign rand_next_o = in_valid && sl_q == SliceLast;  // one draw per particle, after its last step
 
   tva_pso_eval u_eval (
     .clk_i,
@@ -266,6 +299,7 @@ module tva_swarm (
     .ttc_i,
     .mzr_i,
     .in_valid_i(in_valid),
+    .in_slice_i(sl_q),
     .in_mode_i(in_mode),
     .in_idx_i(in_idx),
     .x_i(in_x),
@@ -273,6 +307,8 @@ module tva_swarm (
     .xg_i(gpos_cur_q),
     .v_i(v_rdata),
     .words_i(rand_words_i),
+    .next_valid_o(next_valid),
+    .next_idx_o(next_idx),
     .out_valid_o(out_valid),
     .out_idx_o(out_idx),
     .x_o(out_x),
@@ -316,10 +352,10 @@ module tva_swarm (
   assign iter_cost_o = fg_run_q;
 
 `ifndef SYNTHESIS
-  // The evaluator's output stream is the schedule above: particle p at slot p + L - 1.
+  // The evaluator's output stream is the schedule above: particle p at slot T p + T + L - 2.
   always_ff @(posedge clk_i) begin
     if (rst_ni && out_valid) begin
-      assert (running && slot_q == SlotW'(out_idx) + SlotW'(L - 1))
+      assert (running && slot_q == SlotW'(T) * SlotW'(out_idx) + SlotW'(T + L - 2))
         else $error("tva_swarm: evaluator output of particle %0d at slot %0d", out_idx, slot_q);
     end
   end

@@ -11,22 +11,25 @@ using namespace tva::hls;
 
 TEST(CycleModel, SolveFitsTheBudget) {
   constexpr int c = solve_cycles();
-  std::printf("[cycles] set-up %d + (I+1)(P+L) = %d x (%d + %d) + final %d = %d cycles (budget %d)\n",
-              setup_cycles(), FxConfig::iterations + 1, FxConfig::particles, FxConfig::eval_latency,
-              kFinalCycles, c, kCycleBudget);
-  EXPECT_EQ(c, setup_cycles() + (FxConfig::iterations + 1) * (FxConfig::particles + FxConfig::eval_latency) +
+  std::printf("[cycles] set-up %d + (I+1)(T P+L) = %d x (%d x %d + %d) + final %d = %d cycles (budget %d)\n",
+              setup_cycles(), FxConfig::iterations + 1, FxConfig::eval_interval, FxConfig::particles,
+              FxConfig::eval_latency, kFinalCycles, c, kCycleBudget);
+  EXPECT_EQ(c, setup_cycles() +
+                   (FxConfig::iterations + 1) *
+                       (FxConfig::eval_interval * FxConfig::particles + FxConfig::eval_latency) +
                    kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
   // The set-up table in the header (rtl/setup/tva_setup.sv): 8 + E + G + H + kWheels = 8 + 6 + 7
   // + 3 + 4 = 28 cycles with the operator latencies stated there (wheel 3's M_2 = g G_2 is the
-  // last output); the swarm (I + 1)(P + L) + final = 65 x (16 + 12) + 2 = 1822.
+  // last output); the swarm (I + 1)(T P + L) + final = 65 x (3 x 16 + 12) + 2 = 3902.
   EXPECT_EQ(setup_cycles(), 28);
-  EXPECT_EQ(c, 1850);
+  EXPECT_EQ(FxConfig::eval_interval, tva::kHorizon);  // one horizon step per clock
+  EXPECT_EQ(c, 3930);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {
   using Big = FxConfigT<20, 18>;
-  EXPECT_EQ(iteration_cycles<Big>(), Big::particles + Big::eval_latency);
+  EXPECT_EQ(iteration_cycles<Big>(), Big::eval_interval * Big::particles + Big::eval_latency);
   EXPECT_EQ(static_cast<int>(kEvalStages.size()), FxConfig::eval_latency);
 }
 

@@ -1,7 +1,8 @@
 // test_eval.cpp - tva_pso_eval (rtl/swarm) against move_particle / init_position,
 // repair_position and cost of hls/alloc/pso_mpc.hpp: every output of every particle bit for bit,
-// a new particle on every clock (II = 1), each compared exactly EvalLatency - 1 edges after the
-// edge that sampled it (out_valid_o checked on every cycle, so the latency is exact).
+// a particle every EvalInterval clocks (one horizon step per clock), each compared exactly
+// EvalLatency - 1 edges after the edge that sampled its last step (out_valid_o and next_valid_o
+// checked on every cycle, so the latency is exact).
 //
 // Models come from setup_model() of realistic requests and of edge-case requests (Tt at and
 // beyond +-4 Te_max, t_prev at and beyond its limits, huge Mz_ref, small mu, minimum speed,
@@ -45,6 +46,8 @@ constexpr int kDims = Cfg::dims;
 constexpr int kH = kHorizon;
 constexpr int kW = kWheels;
 constexpr int kStages = Cfg::eval_latency - 1;  // register stages of the evaluator
+constexpr int kSlices = Cfg::eval_interval;     // clocks per particle, one horizon step each
+static_assert(kSlices == kHorizon, "the evaluator takes one horizon step per clock");
 constexpr int kIdxBits = [] {
   int b = 0;
   while ((1 << b) < Cfg::particles) ++b;
@@ -265,10 +268,12 @@ class EvalBench {
     set_bits(t.mzr_i, 0, Cfg::MzT::width, to_raw(m.mzr));
   }
 
-  // Drives one particle (or a bubble when p is null) for the next edge, ticks, checks.
+  // Drives one particle for the next kSlices edges (its steps 0 .. H-1), or a bubble of one
+  // edge when p is null; ticks and checks after every edge.
   bool step(const Particle* p) {
     auto& t = sim_.model();
     t.in_valid_i = p ? 1 : 0;
+    t.in_slice_i = 0;
     if (p) {
       t.in_mode_i = static_cast<std::uint8_t>(p->mode);
       t.in_idx_i = static_cast<std::uint8_t>(p->idx);
@@ -281,9 +286,15 @@ class EvalBench {
       }
       Expected e = reference(model_, *p);
       e.sat = cost_saturations(model_, e.u);
-      e.due = sim_.cycle() + kStages;
+      e.due = sim_.cycle() + (kSlices - 1) + kStages;
       queue_.push_back(e);
       ++particles_;
+      for (int j = 0; j < kSlices; ++j) {
+        t.in_slice_i = static_cast<std::uint8_t>(j);
+        sim_.tick();
+        if (!check()) return false;
+      }
+      return true;
     }
     sim_.tick();
     return check();
@@ -320,6 +331,18 @@ class EvalBench {
     if (static_cast<bool>(t.out_valid_o) != due) {
       ADD_FAILURE() << "cycle " << sim_.cycle() << ": out_valid_o = " << int(t.out_valid_o)
                     << ", expected " << due << " (latency " << kStages << " edges)";
+      return false;
+    }
+    // next_valid_o announces the particle due at the next edge, with its index
+    const Expected* next = nullptr;
+    for (const Expected& q : queue_) {
+      if (q.due == sim_.cycle() + 1) next = &q;
+    }
+    if (static_cast<bool>(t.next_valid_o) != (next != nullptr) ||
+        (next && t.next_idx_o != next->in.idx)) {
+      ADD_FAILURE() << "cycle " << sim_.cycle() << ": next_valid_o = " << int(t.next_valid_o)
+                    << " next_idx_o = " << int(t.next_idx_o) << ", expected " << (next != nullptr)
+                    << (next ? " idx " + std::to_string(next->in.idx) : std::string());
       return false;
     }
     if (!due) return true;
