@@ -6,7 +6,8 @@
 // polynomial products, ROM x polynomial and shift). Each unit is pipelined with II = 1.
 //
 // SET-UP (per solve, rtl/setup/tva_setup.sv): the four wheels stream through one pipeline one
-// clock apart; 1/V, exp_small, 1/h, exp_neg and 1/y each have their own unit. Stage s of wheel
+// clock apart; 1/V, 1/y and 1/h share one reciprocal core (issued once at edge 2, then the four
+// y, then the four h delayed after them), exp_small and exp_neg one 2^f core (ten clocks apart). Stage s of wheel
 // i is written at edge 1 + s + i (edge 1 = the request register); a product stage is one
 // register (product and its AC_RND/AC_SAT narrowing, kMulLatency = 1). E = kExpLatency,
 // R = kRecipLatency, G = max(E, R), H = kHorizon:
@@ -16,12 +17,13 @@
 //   3 + E            h = lin exp;  1/h issues
 //   4 + E            Ck = Fz h;  coef = c1 + c2 (kappa + 1)
 //   5 + E            coef Ck (exact);  gain = (d/2) side Ck
-//   6 + E            y = coef Ck / V (1/V issued at edge 2, ready at 1 + R);  exp_neg, 1/y issue
+//   6 + E            y = coef Ck / V (1/V issued at edge 2, held from 2 + R);  exp_neg, 1/y issue
 //   7 + 2E           Phi = PhiT(exp(-y)) (the PhiT register)
 //   7 + 2E + j       X_j = Phi X_{j-1}, j = 1..H (X_0 = x0 = kappa)
 //   8 + 2E + j       g_i X_{j,i} added to the running sum of MzX_j (exact; wheel 0 starts it);
 //                    wheel 3's pass rounds it into MzX_j
-//   4 + E + R        klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
+//   7 + kWheels + E + R  klim = min(kappa_max, mu / h) (kappa_max for Fz = 0): h waits
+//                    3 + kWheels clocks for the reciprocal core's slots after the y
 //   6 + E + G        y^2, y^3 of the series, exp(-y) and 1/y aligned
 //   7 + E + G        g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
 //   8 + E + G        Gamma = b Ts g (b Ts = BTsCoef / V registered at 2 + R)
@@ -87,8 +89,11 @@ constexpr int setup_cycles() {
   // exp(-y) and 1/y side by side, then g and Gamma.
   const int g_inputs = kExpLatency > kRecipLatency ? kExpLatency : kRecipLatency;
   const int gamma_stage = y_stage + g_inputs + g + gamma;
-  // klim chain: dfz, arg, exp_small, h, 1/h, mu / h.
-  const int klim_stage = dfz + arg + kExpLatency + h + kRecipLatency + inv_h_mu;
+  // klim chain: dfz, arg, exp_small, h, the wait for the shared reciprocal core (its slots after
+  // the four y issues), 1/h, mu / h.
+  const int h_stage = dfz + arg + kExpLatency + h;
+  const int h_wait = (y_stage - h_stage) + kWheels;
+  const int klim_stage = h_stage + h_wait + kRecipLatency + inv_h_mu;
   // Response form: G_1 .. G_{H-1} after Gamma (one product each), then M_{H-1} = g G_{H-1}.
   const int g_chain = (kHorizon - 1) * kMulLatency, m_product = kMulLatency;
   const int m_stage = gamma_stage + g_chain + m_product;
@@ -98,9 +103,9 @@ constexpr int setup_cycles() {
   const int mzx_stage = phi_stage + x_chain + mzx_product;
   // The once-per-request 1/V (issued at edge 2, ready after edge 1 + R) is there for wheel 0's
   // y stage. M_{H-1} is always the last output (its stage minus MzX_H's is G - E >= 0, minus
-  // Gamma's H, minus klim's 4 + G - R + H), so the RTL's done_o is timed on it.
-  static_assert(request + kRecipLatency <= y_stage, "1/V must be ready for wheel 0's y");
-  static_assert(m_stage >= mzx_stage && m_stage > gamma_stage && m_stage > klim_stage,
+  // Gamma's H, minus klim's G + H + 1 - kWheels - R >= 0), so the RTL's done_o is timed on it.
+  static_assert(request + kRecipLatency + 1 <= y_stage, "1/V must be held for wheel 0's y");
+  static_assert(m_stage >= mzx_stage && m_stage > gamma_stage && m_stage >= klim_stage,
                 "M_{H-1} is the last output");
   const int wheels_stagger = kWheels - 1;
   return request + m_stage + wheels_stagger;

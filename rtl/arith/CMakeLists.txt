@@ -14,6 +14,8 @@ set(TVA_RTL_FX_SOURCES
 set(TVA_RTL_ARITH_SOURCES
     ${TVA_RTL_GEN_DIR}/tva_fx_exp2_rom.sv
     ${TVA_RTL_GEN_DIR}/tva_fx_recip_seed_rom.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_recip_core.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_recip_denorm.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_recip.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_exp2_frac.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/tva_fx_exp_neg.sv

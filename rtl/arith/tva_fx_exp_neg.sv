@@ -18,11 +18,24 @@ module tva_fx_exp_neg #(
   parameter int InW  = tva_cfg_pkg::YW,
   parameter int InF  = tva_cfg_pkg::YF,
   parameter int OutW = tva_cfg_pkg::PhiWideW,
-  parameter int OutF = tva_cfg_pkg::PhiWideF
+  parameter int OutF = tva_cfg_pkg::PhiWideF,
+  // ExtCore = 1: 2^f on a core outside the unit (one tva_fx_exp2_frac shared by two units,
+  // tva_setup): stage 1 sends f and the side word on core_f_o / core_side_o, and 2^f and the side
+  // word come back four clocks later on core_e2_i / core_side_i (the core's latency). ExtCore = 0:
+  // the unit's own core; core_* inputs unused (tie them to 0).
+  parameter bit ExtCore = 1'b0,
+  // the core's word lengths (package values; do not override)
+  parameter int CoreFW = tva_cfg_pkg::ExpZF,
+  parameter int CoreE2W = tva_cfg_pkg::Exp2RomW,
+  parameter int CoreSideW = tva_cfg_pkg::ExpCoreSideW
 ) (
-  input  logic            clk_i,
-  input  logic [InW-1:0]  x_i,
-  output logic [OutW-1:0] y_o
+  input  logic                 clk_i,
+  input  logic [InW-1:0]       x_i,
+  output logic [OutW-1:0]      y_o,
+  output logic [CoreFW-1:0]    core_f_o,
+  output logic [CoreSideW-1:0] core_side_o,
+  input  logic [CoreE2W-1:0]   core_e2_i,
+  input  logic [CoreSideW-1:0] core_side_i
 );
 
   localparam int I    = InW - InF;
@@ -46,7 +59,8 @@ module tva_fx_exp_neg #(
   if (tva_cfg_pkg::ExpLatency != 6) begin : g_check_latency
     $error("tva_fx_exp_neg: this pipeline has 6 stages; tva_cfg_pkg::ExpLatency differs");
   end
-  if (DZ < 1 || PW < ZW || DOut < 1 || OutW - OutF < 1) begin : g_check_widths
+  if (DZ < 1 || PW < ZW || DOut < 1 || OutW - OutF < 1 || CoreFW != ZF || CoreE2W != E2W
+      || CoreSideW < ZI + 1) begin : g_check_widths
     $error("tva_fx_exp_neg: word lengths outside the range this pipeline is written for");
   end
 
@@ -83,17 +97,28 @@ module tva_fx_exp_neg #(
   logic [E2W-1:0] e2;
   logic [ZI-1:0]  s5;
   logic           zero5;
-  tva_fx_exp2_frac #(
-    .FW   (ZF),
-    .E2W  (E2W),
-    .SideW(ZI + 1)
-  ) u_exp2 (
-    .clk_i,
-    .f_i   (f1_q),
-    .side_i({zero1_q, s1_q}),
-    .e2_o  (e2),
-    .side_o({zero5, s5})
-  );
+  assign core_f_o = f1_q;
+  assign core_side_o = CoreSideW'({zero1_q, s1_q});
+  if (ExtCore) begin : g_ext_core
+    logic unused_side;
+    assign unused_side = ^core_side_i;  // the bits above the unit's side word
+    assign e2 = core_e2_i;
+    assign {zero5, s5} = core_side_i[ZI:0];
+  end else begin : g_own_core
+    logic unused_core;
+    assign unused_core = ^{core_e2_i, core_side_i};  // inputs of the ExtCore = 1 form only
+    tva_fx_exp2_frac #(
+      .FW   (ZF),
+      .E2W  (E2W),
+      .SideW(ZI + 1)
+    ) u_exp2 (
+      .clk_i,
+      .f_i   (f1_q),
+      .side_i({zero1_q, s1_q}),
+      .e2_o  (e2),
+      .side_o({zero5, s5})
+    );
+  end
 
   // ---------------------------------------------------------------- stage 6: shift, round, clamp
   logic [WW-1:0]   wide;

@@ -16,7 +16,8 @@
 // Schedule (hls/alloc/cycle_model.hpp setup_cycles() states the same): the four wheels stream
 // through one pipeline one clock apart; stage s of wheel i is written at edge 1 + s + i. Every
 // product stage is one register (tva_cfg_pkg::MulLatency = 1); the reciprocal and exp units
-// (rtl/arith, II = 1) take RecipLatency / ExpLatency stages:
+// (rtl/arith, II = 1) take RecipLatency / ExpLatency stages; exp_small and exp_neg run on one
+// 2^f core (their uses are ten clocks apart):
 //   StDfz            dfz = Fz / Fz0 - 1
 //   StArg            arg = pkx3 dfz (into exp_small), lin = pkx1 + pkx2 dfz
 //   StE = StArg + E  exp(arg) out of the unit (lin delayed to meet it)
@@ -165,7 +166,10 @@ module tva_setup #(
   localparam int StP = StCk + 1;
   localparam int StY = StP + 1;
   localparam int StPhiO = StY + ExpLat + 1;
-  localparam int StKl = StH + RecLat + 1;
+  // One reciprocal core for 1/V (issued once, cyc_q = 1), 1/y (wheels at cyc_q = StY + 1 + i)
+  // and 1/h (h delayed by RecHDelay, after the 1/y issues: cyc_q = StH + RecHDelay + 1 + i).
+  localparam int RecHDelay = StY - StH + Wheels;
+  localparam int StKl = StH + RecHDelay + RecLat + 1;
   localparam int StSer = StY + GLat;
   localparam int StG = StSer + 1;
   localparam int StGamma = StG + 1;
@@ -181,10 +185,13 @@ module tva_setup #(
   if (LastEdge != tva_cfg_pkg::SetupCycles) begin : g_check_schedule
     $error("tva_setup: schedule differs from tva_cfg_pkg::SetupCycles (hls/alloc/cycle_model.hpp)");
   end
-  if (tva_cfg_pkg::MulLatency != 1 || 1 + RecLat > StY) begin : g_check_latency
-    $error("tva_setup: written for one-register products and 1/V ready before wheel 0's y");
+  if (tva_cfg_pkg::MulLatency != 1 || 2 + RecLat > StY || StY - StH < 1) begin : g_check_latency
+    $error("tva_setup: written for one-register products and 1/V held before wheel 0's y");
   end
-  if (StX0 + 1 + Horizon > StLast || StKl >= StLast) begin : g_check_last
+  if (StArg + 2 + Wheels > StY + 2) begin : g_check_exp_core
+    $error("tva_setup: exp_small's and exp_neg's uses of the shared 2^f core overlap");
+  end
+  if (StX0 + 1 + Horizon > StLast || StKl > StLast) begin : g_check_last
     $error("tva_setup: written for M_{H-1} as the last output (done_o is timed on it)");
   end
   if (GmW != GammaW || GmF != tva_cfg_pkg::GammaF || tva_cfg_pkg::GmS != tva_cfg_pkg::GammaS
@@ -257,12 +264,30 @@ module tva_setup #(
   end
 
   // ---------------------------------------------------------------- once per request
-  // V = max(v, v_min); 1/V on its own reciprocal unit (valid from edge 1 + RecLat on).
-  logic [SpeedW-1:0] v_c;
-  logic [InvSpeedW-1:0]           inv_v;
+  // ---- the reciprocal core shared by 1/V, 1/y and 1/h (tva_fx_recip_core: each input
+  // left-aligned in the widest format gives that format's q and mantissa reciprocal; one
+  // denormalisation per format). Issue slots (the input sampled at the edge after cyc_q): 1/V
+  // at cyc_q = 1, 1/y at StY + 1 + i, 1/h at StH + RecHDelay + 1 + i; each result is on its
+  // denormaliser's output RecLat edges after its sampling edge, as from a unit of its own.
+  localparam int RecCoreW = (SpeedW > HW) ? ((SpeedW > YW) ? SpeedW : YW) : ((HW > YW) ? HW : YW);
+  localparam int RecQzW = $clog2(RecCoreW) + 1;
+  localparam int RecNrW = tva_cfg_pkg::RecipNrW;
+  logic [RecCoreW-1:0] rec_x;
+  logic [RecNrW-1:0]   rec_y;
+  logic [RecQzW-1:0]   rec_qz;
+  logic [SpeedW-1:0]   v_c;
+  logic [HW-1:0]       h_rec;  // h delayed to its issue slots
+  tva_fx_recip_core #(.InW(RecCoreW)) u_recip_core (.clk_i(clk_i), .x_i(rec_x), .y_o(rec_y), .qz_o(rec_qz));
+
+  // V = max(v, v_min); 1/V held from edge 2 + RecLat on (its result is on the denormaliser
+  // during cyc_q = 1 + RecLat).
+  logic [InvSpeedW-1:0] inv_v_w, inv_v;
   assign v_c = (req_v_q < VMin) ? VMin : req_v_q;
-  tva_fx_recip #(.InW(SpeedW), .InF(tva_cfg_pkg::SpeedF), .OutW(InvSpeedW), .OutF(InvSpeedF))
-    u_recip_v (.clk_i(clk_i), .x_i(v_c), .y_o(inv_v));
+  tva_fx_recip_denorm #(.InW(SpeedW), .InF(tva_cfg_pkg::SpeedF), .OutW(InvSpeedW), .OutF(InvSpeedF), .CoreQzW(RecQzW))
+    u_recip_v (.clk_i(clk_i), .y_i(rec_y), .qz_i(rec_qz), .y_o(inv_v_w));
+  always_ff @(posedge clk_i) begin
+    if (cyc_q == CntW'(1 + RecLat)) inv_v <= inv_v_w;
+  end
 
   // b Ts = BTsCoef / V (product rule: F = BTsCoefF + InvSpeedF), free-running from the unit.
   localparam int BtsPW = tva_cfg_pkg::BTsCoefW + InvSpeedW;
@@ -377,8 +402,25 @@ module tva_setup #(
   // ---- StE: exp(arg) from the unit; lin delayed to meet it
   logic [ExpSmallW-1:0] e_w;
   logic [LinW-1:0]      lin_e;
-  tva_fx_exp_small #(.InW(ExpArgW), .InF(tva_cfg_pkg::ExpArgF), .OutW(ExpSmallW), .OutF(tva_cfg_pkg::ExpSmallF))
-    u_exp_small (.clk_i(clk_i), .x_i(arg_q), .y_o(e_w));
+  // exp_small and exp_neg share one 2^f core (tva_fx_exp2_frac): wheel i's f of exp_small is in
+  // the unit's stage-1 register while cyc_q = StArg + 2 + i, exp_neg's while cyc_q = StY + 2 + i,
+  // so the core takes exp_neg's from cyc_q = StY + 2 on (checked below: the windows are apart).
+  localparam int CoreFW = tva_cfg_pkg::ExpZF;
+  localparam int CoreSideW = tva_cfg_pkg::ExpCoreSideW;
+  localparam int CoreE2W = tva_cfg_pkg::Exp2RomW;
+  logic [CoreFW-1:0]    core_f_small, core_f_neg, core_f;
+  logic [CoreSideW-1:0] core_side_small, core_side_neg, core_side_in, core_side_out;
+  logic [CoreE2W-1:0]   core_e2;
+  logic                 core_neg;
+  assign core_neg = cyc_q >= CntW'(StY + 2);
+  assign core_f = core_neg ? core_f_neg : core_f_small;
+  assign core_side_in = core_neg ? core_side_neg : core_side_small;
+  tva_fx_exp2_frac #(.FW(CoreFW), .E2W(CoreE2W), .SideW(CoreSideW)) u_exp2_core (
+    .clk_i(clk_i), .f_i(core_f), .side_i(core_side_in), .e2_o(core_e2), .side_o(core_side_out));
+  tva_fx_exp_small #(.InW(ExpArgW), .InF(tva_cfg_pkg::ExpArgF), .OutW(ExpSmallW), .OutF(tva_cfg_pkg::ExpSmallF),
+                     .ExtCore(1'b1))
+    u_exp_small (.clk_i(clk_i), .x_i(arg_q), .y_o(e_w), .core_f_o(core_f_small),
+                 .core_side_o(core_side_small), .core_e2_i(core_e2), .core_side_i(core_side_out));
   tva_delay #(.W(LinW), .N(ExpLat)) u_lin_dly (.clk_i(clk_i), .d_i(lin_q), .q_o(lin_e));
 
   // ---- StH: h = lin exp(arg)
@@ -426,8 +468,9 @@ module tva_setup #(
   logic [InvHW-1:0] inv_h;
   logic [KlPW-1:0]  kl_p;
   logic [KlimW-1:0] kl_d;
-  tva_fx_recip #(.InW(HW), .InF(HF), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF))
-    u_recip_h (.clk_i(clk_i), .x_i(h_q), .y_o(inv_h));
+  tva_fx_recip_denorm #(.InW(HW), .InF(HF), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF), .CoreQzW(RecQzW))
+    u_recip_h (.clk_i(clk_i), .y_i(rec_y), .qz_i(rec_qz), .y_o(inv_h));
+  tva_delay #(.W(HW), .N(RecHDelay)) u_h_rec_dly (.clk_i(clk_i), .d_i(h_q), .q_o(h_rec));
   tva_fx_mul #(.AW(MuW), .AS(0), .BW(InvHW), .BS(0)) u_kl_mul (
     .a_i(req_mu_q), .b_i(inv_h), .p_o(kl_p));
   tva_fx_quant #(.InW(KlPW), .InF(KlPF), .InS(1'b0), .OutW(KlimW), .OutF(tva_cfg_pkg::KlimF), .OutS(1'b0), .Round(1), .Sat(1'b1))
@@ -458,14 +501,22 @@ module tva_setup #(
     .a_i(y_p), .y_o(y_d));
   always_ff @(posedge clk_i) y_q <= y_d;
 
+  // the shared reciprocal core's input (issue slots above)
+  always_comb begin
+    if (cyc_q == CntW'(1)) rec_x = {v_c, {(RecCoreW - SpeedW){1'b0}}};
+    else if (cyc_q >= CntW'(StH + RecHDelay + 1)) rec_x = {h_rec, {(RecCoreW - HW){1'b0}}};
+    else rec_x = {y_q, {(RecCoreW - YW){1'b0}}};
+  end
+
   // ---- exp(-y) and 1/y (units from StY), aligned to StSer
   logic [PhiWideW-1:0] phi_w, phi_a;
   logic [InvYW-1:0]    inv_y, inv_y_a;
   logic [PhiW-1:0]     phi_d;
-  tva_fx_exp_neg #(.InW(YW), .InF(YF), .OutW(PhiWideW), .OutF(PhiWideF))
-    u_exp_neg (.clk_i(clk_i), .x_i(y_q), .y_o(phi_w));
-  tva_fx_recip #(.InW(YW), .InF(YF), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF))
-    u_recip_y (.clk_i(clk_i), .x_i(y_q), .y_o(inv_y));
+  tva_fx_exp_neg #(.InW(YW), .InF(YF), .OutW(PhiWideW), .OutF(PhiWideF), .ExtCore(1'b1))
+    u_exp_neg (.clk_i(clk_i), .x_i(y_q), .y_o(phi_w), .core_f_o(core_f_neg),
+               .core_side_o(core_side_neg), .core_e2_i(core_e2), .core_side_i(core_side_out));
+  tva_fx_recip_denorm #(.InW(YW), .InF(YF), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF), .CoreQzW(RecQzW))
+    u_recip_y (.clk_i(clk_i), .y_i(rec_y), .qz_i(rec_qz), .y_o(inv_y));
   tva_delay #(.W(PhiWideW), .N(GLat - ExpLat)) u_phi_dly (.clk_i(clk_i), .d_i(phi_w), .q_o(phi_a));
   tva_delay #(.W(InvYW), .N(GLat - RecLat)) u_inv_y_dly (.clk_i(clk_i), .d_i(inv_y), .q_o(inv_y_a));
   // StPhiO: Phi = PhiT(exp(-y))

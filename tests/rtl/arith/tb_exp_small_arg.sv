@@ -17,6 +17,9 @@ module tb_exp_small_arg #(
 
   logic unused_rst_ni;
   assign unused_rst_ni = rst_ni;
+  // the unit's own 2^f core (ExtCore = 0): the shared-core ports are not used
+  logic [tva_cfg_pkg::ExpZF-1:0] unused_core_f;
+  logic [tva_cfg_pkg::ExpCoreSideW-1:0] unused_core_side;
 
   tva_fx_exp_small #(
     .InW (InW),
@@ -26,7 +29,11 @@ module tb_exp_small_arg #(
   ) u_dut (
     .clk_i,
     .x_i,
-    .y_o
+    .y_o,
+    .core_f_o   (unused_core_f),
+    .core_side_o(unused_core_side),
+    .core_e2_i  ('0),
+    .core_side_i('0)
   );
 
 endmodule
