@@ -8,8 +8,9 @@
 // Inputs are sampled at edge k; x_o / v_o hold the result after edge k + 1 (latency 2). Datapath
 // registers only (no reset). Modes: tva_cfg_pkg::EvalMode* (move, random init, given position).
 //
-// Multipliers: c1 r1, c2 r2 (18 b x 16 b), w v (18 b x 18 b) and R r1 (11 b x 16 b) are products
-// by package constants (one 18x18 multiplier each); c1r1 (xb - x) and c2r2 (xg - x) are 18 b
+// Multipliers: c1 r1 or R r1 (one 18 b x 16 b product: the constant chosen by the mode), c2 r2
+// (18 b x 16 b) and w v (18 b x 18 b) are products by package constants (one 18x18 multiplier
+// each); c1r1 (xb - x) and c2r2 (xg - x) are 18 b
 // unsigned x 19 b signed: one 18x18 multiplier on the low 18 bits and a subtraction for the sign
 // bit (tva_mul_limbs). An unsigned factor enters a signed product zero-extended by one bit; the
 // 18x18 multipliers of Stratix III take unsigned operands directly (sign control per operand).
@@ -54,6 +55,9 @@ module tva_eval_move (
   localparam int IniW = IniI + IniF;                                    // lo + R u
 
   localparam logic [RangeW-1:0] Range = RangeW'(tva_cfg_pkg::PosRangeInt);
+  if (RangeW > AccelW || RuW > CrW) begin : g_bad_shared
+    $error("tva_eval_move: R must fit the multiplier of c1 r1");
+  end
 
   // ---------------------------------------------------------------- stage 1
   logic [RandW-1:0] r1, r2;
@@ -68,7 +72,12 @@ module tva_eval_move (
 
   assign r1 = word_i[WordW-1 -: RandW];
   assign r2 = word_i[RandW-1:0];
-  assign c1r1_full = AccelW'(tva_cfg_pkg::C1Raw) * r1;
+  // c1 r1 (MOVE) and R r1 (INIT_RANDOM) on one multiplier: the modes exclude each other
+  logic [CrW-1:0] k1r1;
+  logic [AccelW-1:0] k1;
+  assign k1 = (mode_i == 2'(tva_cfg_pkg::EvalModeInitRandom)) ? AccelW'(Range) : AccelW'(tva_cfg_pkg::C1Raw);
+  assign k1r1 = k1 * r1;
+  assign c1r1_full = k1r1;
   assign c2r2_full = AccelW'(tva_cfg_pkg::C2Raw) * r2;
   tva_fx_quant #(.InW(CrW), .InF(CrF), .InS(1'b0), .OutW(AccelW), .OutF(AccelF), .OutS(1'b0),
                    .Round(1), .Sat(1'b1)) u_q_c1r1 (.a_i(c1r1_full), .y_o(c1r1_d));
@@ -78,7 +87,7 @@ module tva_eval_move (
   assign db_d = DxW'($signed(xb_i)) - DxW'($signed(x_i));
   assign dg_d = DxW'($signed(xg_i)) - DxW'($signed(x_i));
   // init_position: lo + R u, u = r1 (the high half of the word)
-  assign ru = Range * r1;
+  assign ru = k1r1[RuW-1:0];  // R r1 < 2^RuW
   assign ini_sum = (IniW'($signed(tva_cfg_pkg::PosLoRaw)) <<< (IniF - PosF))
                  + ($signed(IniW'(ru)) <<< (IniF - RuF));
   tva_fx_quant #(.InW(IniW), .InF(IniF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
