@@ -113,6 +113,10 @@ function(tva_rtl_models_build)
         # optimisation it costs nothing at run time and a third of the models' compile time.
         OPT_SLOW -O0
         VERILATOR_ARGS -Wall -Wno-fatal -O3 --x-assign fast --x-initial fast -I${TVA_RTL_GEN_DIR})
+      # verilate() lists the C++ files Verilator writes when CMake configures; an edit of the RTL
+      # can change that list (modules, generate blocks), so an edited source configures again
+      # (otherwise the build compiles the stale list and fails on members that are gone).
+      set_property(DIRECTORY ${CMAKE_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_srcs})
     endforeach()
     if(NOT _tops)
       # An empty group still has to be a valid library (nothing links it then).

@@ -20,7 +20,7 @@ ROWS = [
     ("cycles_per_solve_model", "cycles per solve, C++ cycle model", "{:.0f}"),
     ("paper_cycles", "paper (Table 3)", "{:.0f}"),
     ("ratio_to_paper", "fewer cycles than the paper", "{:.1f}x"),
-    ("bound_cycles", "bound: evaluations / lanes + pipeline depth", "{:.0f}"),
+    ("bound_cycles", "bound: evaluations x clocks per particle + pipeline depth", "{:.0f}"),
     ("ratio_to_bound", "this design over the bound", "{:.2f}x"),
     ("sim_cycles_per_s_solves", "Verilator, back-to-back solves [cycles/s]", "{:.3g}"),
     ("sim_cycles_per_s_closed_loop", "Verilator, full closed loop [cycles/s]", "{:.3g}"),

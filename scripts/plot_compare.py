@@ -5,7 +5,7 @@ latency over the serial link, FPGA resources.
 Reads report.json (tva_report and the merge_*.py / synthesis scripts) and writes next to it:
   compare_paper.png      (a) cycles per solve, log scale: the paper's PSO-v1 ("paper".cycles)
                              against this design's C++ cycle model and its RTL ("rtl"), the ratio
-                             annotated, the one-particle-per-clock bound as a line
+                             annotated, the bound of the evaluator's schedule as a line
                          (b) loop latency per control period at every baud rate of "link".rates:
                              request frame / solve / response frame, short request and the long
                              one (t_prev carried), against the control period, with the paper's
@@ -118,7 +118,7 @@ def panel_cycles(ax, report):
     bound = num(report, "rtl_benchmark", "bound_cycles")
     if bound is not None:
         ax.axhline(bound, color="k", ls=(0, (4, 2)), lw=0.9, zorder=4,
-                   label=f"bound of one particle per clock: {bound:,.0f}")
+                   label=f"bound of the evaluator's schedule: {bound:,.0f}")
         ax.legend(loc="upper right", fontsize=8)
     if paper is not None and rtl is not None and rtl > 0:
         ia = 0

@@ -336,7 +336,7 @@ struct FxConfigT {
   // tva_pso_eval.sv: three coordinates moved, one step's torques built and repaired, that step's
   // share of the cost). The resource budget of target.hpp (20,000 LUT6, 64 multipliers for the
   // core) cannot hold a whole particle per clock (T = 1 took 41,767 LUT6 and 188 multipliers for
-  // the evaluator alone); T = 3 takes about a third, for 28 + 65 x (48 + 12) + 2 = 3,930 cycles
+  // the evaluator alone); T = 3 takes about a third, for 37 + 65 x (48 + 12) + 2 = 3,939 cycles
   // per solve instead of 1,850 (still 88 times fewer than the paper's 344,741). The arithmetic
   // and so every result stay as they are: only the schedule changes.
   static constexpr int eval_interval = 3;

@@ -5,10 +5,11 @@
 // two Newton steps of two products each, denormalise); exp 6 (x log2 e, ROM + remainder, three
 // polynomial products, ROM x polynomial and shift). Each unit is pipelined with II = 1.
 //
-// SET-UP (per solve, rtl/setup/tva_setup.sv): the four wheels stream through one pipeline one
-// clock apart; 1/V, 1/y and 1/h share one reciprocal core (issued once at edge 2, then the four
-// y, then the four h delayed after them), exp_small and exp_neg one 2^f core (ten clocks apart). Stage s of wheel
-// i is written at edge 1 + s + i (edge 1 = the request register); a product stage is one
+// SET-UP (per solve, rtl/setup/tva_setup.sv): the four wheels stream through one pipeline
+// kSetupWheelSpacing = S clocks apart; 1/V, 1/h and 1/y share one reciprocal core (issued once
+// at edge 2, then h and y in slots that differ modulo S), exp_small and exp_neg one 2^f core,
+// each response-form chain one multiplier. Stage s of wheel
+// i is written at edge 1 + s + S i (edge 1 = the request register); a product stage is one
 // register (product and its AC_RND/AC_SAT narrowing, kMulLatency = 1). E = kExpLatency,
 // R = kRecipLatency, G = max(E, R), H = kHorizon:
 //   1                dfz = Fz / Fz0 - 1
@@ -22,8 +23,7 @@
 //   7 + 2E + j       X_j = Phi X_{j-1}, j = 1..H (X_0 = x0 = kappa)
 //   8 + 2E + j       g_i X_{j,i} added to the running sum of MzX_j (exact; wheel 0 starts it);
 //                    wheel 3's pass rounds it into MzX_j
-//   7 + kWheels + E + R  klim = min(kappa_max, mu / h) (kappa_max for Fz = 0): h waits
-//                    3 + kWheels clocks for the reciprocal core's slots after the y
+//   4 + E + R        klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
 //   6 + E + G        y^2, y^3 of the series, exp(-y) and 1/y aligned
 //   7 + E + G        g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
 //   8 + E + G        Gamma = b Ts g (b Ts = BTsCoef / V registered at 2 + R)
@@ -31,8 +31,8 @@
 //   9 + E + G + m    M_m = g G_m, m = 0..H-1
 //   beside the wheels: Tt and t_prev clamps, x0, Mz_ref [kNm] at edge 2; SCA warm start (one
 //   product, then compares and adds) at edge 3.
-//   => setup_cycles() = 8 + E + G + H + kWheels = 28: wheel 3's M_{H-1} is written at edge 28,
-//   with done_o (MzX_H at edge 8 + 2E + H + kWheels = 27).
+//   => setup_cycles() = 9 + E + G + H + S (kWheels - 1) = 37: wheel 3's M_{H-1} is written at
+//   edge 37, with done_o (MzX_H at edge 9 + 2E + H + S (kWheels - 1) = 36).
 // SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
 // Iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the evaluator
 // pipeline, one horizon step of a particle per clock, T = FxConfig::eval_interval = kHorizon
@@ -76,6 +76,12 @@ inline constexpr int kMulLatency = 1;
 inline constexpr int kRecipLatency = 7;
 inline constexpr int kExpLatency = 6;
 inline constexpr int kFinalCycles = 2;
+// DECISION: in the set-up, wheel i enters a stage kSetupWheelSpacing clocks after wheel i - 1
+// (was 1). With 4 (>= kHorizon, a power of two), the stages of each response-form chain (X, MzX,
+// G, M) never hold a wheel at the same clock, so each chain runs on one multiplier instead of
+// kHorizon (15 of the set-up's 18x18 multipliers), and 1/h and 1/y take distinct slots of one
+// reciprocal core without waiting; the set-up takes 9 clocks more (37).
+inline constexpr int kSetupWheelSpacing = 4;
 
 // Set-up latency from the operator latencies (see the SET-UP table above).
 constexpr int setup_cycles() {
@@ -89,11 +95,14 @@ constexpr int setup_cycles() {
   // exp(-y) and 1/y side by side, then g and Gamma.
   const int g_inputs = kExpLatency > kRecipLatency ? kExpLatency : kRecipLatency;
   const int gamma_stage = y_stage + g_inputs + g + gamma;
-  // klim chain: dfz, arg, exp_small, h, the wait for the shared reciprocal core (its slots after
-  // the four y issues), 1/h, mu / h.
+  // klim chain: dfz, arg, exp_small, h, 1/h, mu / h. 1/h and 1/y issue on one reciprocal core,
+  // exp_small and exp_neg on one 2^f core: their stages must differ modulo the wheel spacing.
   const int h_stage = dfz + arg + kExpLatency + h;
-  const int h_wait = (y_stage - h_stage) + kWheels;
-  const int klim_stage = h_stage + h_wait + kRecipLatency + inv_h_mu;
+  const int klim_stage = h_stage + kRecipLatency + inv_h_mu;
+  static_assert(kSetupWheelSpacing >= kHorizon && (kSetupWheelSpacing & (kSetupWheelSpacing - 1)) == 0,
+                "one multiplier per response-form chain needs a power-of-two spacing >= kHorizon");
+  static_assert((y_stage - h_stage) % kSetupWheelSpacing != 0, "1/h and 1/y slots must differ");
+  static_assert((y_stage - dfz - arg) % kSetupWheelSpacing != 0, "exp_small and exp_neg slots must differ");
   // Response form: G_1 .. G_{H-1} after Gamma (one product each), then M_{H-1} = g G_{H-1}.
   const int g_chain = (kHorizon - 1) * kMulLatency, m_product = kMulLatency;
   const int m_stage = gamma_stage + g_chain + m_product;
@@ -103,11 +112,11 @@ constexpr int setup_cycles() {
   const int mzx_stage = phi_stage + x_chain + mzx_product;
   // The once-per-request 1/V (issued at edge 2, ready after edge 1 + R) is there for wheel 0's
   // y stage. M_{H-1} is always the last output (its stage minus MzX_H's is G - E >= 0, minus
-  // Gamma's H, minus klim's G + H + 1 - kWheels - R >= 0), so the RTL's done_o is timed on it.
+  // Gamma's H, minus klim's 4 + G - R + H), so the RTL's done_o is timed on it.
   static_assert(request + kRecipLatency + 1 <= y_stage, "1/V must be held for wheel 0's y");
-  static_assert(m_stage >= mzx_stage && m_stage > gamma_stage && m_stage >= klim_stage,
+  static_assert(m_stage >= mzx_stage && m_stage > gamma_stage && m_stage > klim_stage,
                 "M_{H-1} is the last output");
-  const int wheels_stagger = kWheels - 1;
+  const int wheels_stagger = kSetupWheelSpacing * (kWheels - 1);
   return request + m_stage + wheels_stagger;
 }
 
@@ -131,7 +140,7 @@ static_assert(kEvalStages.size() == FxConfig::eval_latency, "the stage list defi
 // DECISION: the budget of a solve is 4,000 cycles (80 us at 50 MHz, 86 times fewer than the
 // paper's 344,741). It was 2,000 with one particle per clock (1,850 cycles); the resource budget
 // of target.hpp needs the evaluator at one horizon step per clock (config.hpp eval_interval),
-// 28 + 65 x (48 + 12) + 2 = 3,930 cycles.
+// 37 + 65 x (48 + 12) + 2 = 3,939 cycles.
 inline constexpr int kCycleBudget = 4000;
 static_assert(solve_cycles() <= kCycleBudget, "one solve must fit the cycle budget");
 

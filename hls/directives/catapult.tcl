@@ -7,7 +7,7 @@
 #   catapult -shell -file hls/directives/catapult.tcl
 # Settings: as key=value words in Catapult's argv, or environment variables, or the defaults:
 #   root=DIR        TVA_REPO_ROOT          repository root (default: two folders above this file)
-#   gen=DIR         TVA_GEN_DIR            generated folder with tva_target.tcl and tva_cfg_pkg.sv
+#   gen=DIR         TVA_GEN_DIR            generated folder with tva_target.tcl
 #                                          (default: <root>/build/rtl/generated, written by cmake)
 #   work=DIR        TVA_CATAPULT_WORK      project folder (default: <root>/build/catapult)
 #   types=ac|tva    TVA_CATAPULT_TYPES     ac: Catapult's ac_types (default), tva: hls/types
@@ -27,8 +27,8 @@
 #   stop=STAGE      TVA_CATAPULT_STOP      compile | assembly | architect | extract (default)
 #   help=1                                 print this and stop
 # Every number comes from the generated tva_target.tcl (::tva(...), rtl/gen from
-# hls/alloc/target.hpp and cycle_model.hpp) and tva_cfg_pkg.sv (word lengths, from
-# hls/alloc/config.hpp); nothing of them is typed here. The check tests/hls_directives runs this
+# hls/alloc/target.hpp, cycle_model.hpp and, for the memories' word lengths, config.hpp);
+# nothing of them is typed here. The check tests/hls_directives runs this
 # script in tclsh against stub Catapult commands (README.md there).
 #
 # Loop and memory names. Catapult names a loop by its C++ label, nested under its parents
@@ -113,19 +113,6 @@ if {$::tva(iteration_cycles) != $::tva(particles) * $::tva(eval_interval) + $::t
 }
 if {abs(1e9 / $::tva(clock_hz) - $::tva(clock_period_ns)) > 1e-6 * $::tva(clock_period_ns)} {
   tva_cat_fail "::tva(clock_period_ns) $::tva(clock_period_ns) does not match ::tva(clock_hz) $::tva(clock_hz)"
-}
-
-# Word lengths of the memories, from the generated SV package (the same numbers the RTL uses).
-proc tva_cat_pkg_param {name} {
-  set f [file join $::tva_opt(gen) tva_cfg_pkg.sv]
-  if {![file isfile $f]} {tva_cat_fail "$f not found (written next to tva_target.tcl)"}
-  set h [open $f r]
-  set text [read $h]
-  close $h
-  if {![regexp "\[ ,\]$name = (\[0-9\]+)\[,;\]" $text -> value]} {
-    tva_cat_fail "$f has no localparam $name"
-  }
-  return $value
 }
 
 source [file join $tva_cat_dir design.tcl]
@@ -372,14 +359,11 @@ proc tva_cat_registers {member rtl} {
   }
 }
 
-set tva_dims [tva_cat_pkg_param Dims]
-if {$tva_dims != $::tva(dims)} {
-  tva_cat_fail "tva_cfg_pkg.sv Dims $tva_dims differs from ::tva(dims) $::tva(dims): stale generated folder"
-}
-set tva_pos_word [expr {$tva_dims * [tva_cat_pkg_param PosW]}]
-set tva_vel_word [expr {$tva_dims * [tva_cat_pkg_param VelW]}]
-set tva_plan_word [expr {[tva_cat_pkg_param Horizon] * [tva_cat_pkg_param Wheels] * [tva_cat_pkg_param TorqueW]}]
-set tva_cost_word [tva_cat_pkg_param CostW]
+# Word lengths of the memories (tva_target.tcl, from the C++ types the RTL's package has too).
+set tva_pos_word $::tva(mem_pos_bits)
+set tva_vel_word $::tva(mem_vel_bits)
+set tva_plan_word $::tva(mem_plan_bits)
+set tva_cost_word $::tva(mem_cost_bits)
 # rtl/swarm/tva_swarm.sv: five tva_ram_1w1r (one write port, registered read, no reset).
 tva_cat_ram x_ $tva_pos_word "tva_swarm u_x_mem (tva_ram_1w1r, Particles x Dims PosW)"
 tva_cat_ram v_ $tva_vel_word "tva_swarm u_v_mem (tva_ram_1w1r, Particles x Dims VelW)"

@@ -156,7 +156,7 @@ static_assert(kSofIndex == 0 && kSeqIndex == kSofIndex + 1,
 
 // ---------------------------------------------------------------- board (rtl/board)
 // Baud switch baud_sel_i[1:0]: 0 = kBaudSlow, 1 = kBaudFast, 2 = kBaudBringUp, 3 = kBaudMax.
-// LEDs hold each event for 2^kLedHoldBits clocks (84 ms at 50 MHz), so a 37 us solve is visible.
+// LEDs hold each event for 2^kLedHoldBits clocks (84 ms at 50 MHz), so a 79 us solve is visible.
 inline constexpr int kLedHoldBits = 22;
 
 }  // namespace tva::hls::link

@@ -146,6 +146,7 @@ void emit_config(SvEmitter& e) {
   e.int_param("MulLatency", hls::kMulLatency);
   e.int_param("RecipLatency", hls::kRecipLatency);
   e.int_param("ExpLatency", hls::kExpLatency);
+  e.int_param("SetupWheelSpacing", hls::kSetupWheelSpacing, "set-up: clocks between two wheels in a stage");
   e.int_param("SetupCycles", hls::setup_cycles());
   e.int_param("IterationCycles", hls::iteration_cycles());
   e.int_param("FinalCycles", hls::kFinalCycles);

@@ -38,7 +38,7 @@
 //                    wheel Wheels-1 rounds it -> mzx_o
 // Phi, g and x0 of the wheel in front of a response-form stage are read from the output
 // registers (written earlier in the same set-up); G and X travel down their own pipelines.
-// 1/V (its own reciprocal unit, from the request register), b Ts = BTsCoef / V, the clamps of
+// 1/V (the shared reciprocal core's first slot, then held), b Ts = BTsCoef / V, the clamps of
 // Tt and t_prev, x0, Mz_ref [kNm] and the SCA warm start are computed once per request beside
 // the wheel pipeline.
 `default_nettype none
@@ -166,10 +166,12 @@ module tva_setup #(
   localparam int StP = StCk + 1;
   localparam int StY = StP + 1;
   localparam int StPhiO = StY + ExpLat + 1;
-  // One reciprocal core for 1/V (issued once, cyc_q = 1), 1/y (wheels at cyc_q = StY + 1 + i)
-  // and 1/h (h delayed by RecHDelay, after the 1/y issues: cyc_q = StH + RecHDelay + 1 + i).
-  localparam int RecHDelay = StY - StH + Wheels;
-  localparam int StKl = StH + RecHDelay + RecLat + 1;
+  // Wheel i enters stage s S clocks after wheel i - 1 (S = SetupWheelSpacing): a unit used by
+  // stages whose numbers differ modulo S serves all of them (the X, MzX, G and M chains below
+  // each run on one multiplier), and one reciprocal core takes 1/V (issued once, cyc_q = 1), 1/h
+  // (cyc_q = StH + 1 + S i) and 1/y (StY + 1 + S i) as StY - StH is not a multiple of S.
+  localparam int S = tva_cfg_pkg::SetupWheelSpacing;
+  localparam int StKl = StH + RecLat + 1;
   localparam int StSer = StY + GLat;
   localparam int StG = StSer + 1;
   localparam int StGamma = StG + 1;
@@ -178,17 +180,20 @@ module tva_setup #(
   localparam int StLast = StM0 + Horizon - 1;  // M_{H-1}, the last output
   // Last edge: wheel Wheels-1 leaves StLast. Equals tva_cfg_pkg::SetupCycles (the bench checks
   // done_o against it; hls/alloc/cycle_model.hpp derives it the same way).
-  localparam int LastEdge = StLast + Wheels;
+  localparam int LastEdge = StLast + 1 + S * (Wheels - 1);
   localparam int CntW = $clog2(LastEdge + 1);
   localparam int WIdxW = $clog2(Wheels);
 
   if (LastEdge != tva_cfg_pkg::SetupCycles) begin : g_check_schedule
     $error("tva_setup: schedule differs from tva_cfg_pkg::SetupCycles (hls/alloc/cycle_model.hpp)");
   end
-  if (tva_cfg_pkg::MulLatency != 1 || 2 + RecLat > StY || StY - StH < 1) begin : g_check_latency
-    $error("tva_setup: written for one-register products and 1/V held before wheel 0's y");
+  if (tva_cfg_pkg::MulLatency != 1 || 2 + RecLat > StY || (StY - StH) % S == 0) begin : g_check_latency
+    $error("tva_setup: written for one-register products, 1/V held before wheel 0's y and 1/h, 1/y in distinct slots");
   end
-  if (StArg + 2 + Wheels > StY + 2) begin : g_check_exp_core
+  if (S < Horizon || (S & (S - 1)) != 0) begin : g_check_spacing
+    $error("tva_setup: the wheel spacing must be a power of two of at least Horizon (one multiplier per chain)");
+  end
+  if ((StY - StArg) % S == 0) begin : g_check_exp_core
     $error("tva_setup: exp_small's and exp_neg's uses of the shared 2^f core overlap");
   end
   if (StX0 + 1 + Horizon > StLast || StKl > StLast) begin : g_check_last
@@ -233,13 +238,22 @@ module tva_setup #(
   end
   assign done_o = done_q;
 
-  // Wheel handled by the logic in front of stage s: the one written at edge cyc_q + 1 = 1 + s + i.
+  // Wheel handled by the logic in front of stage s: the one written at edge cyc_q + 1 = 1 + s + S i
+  // (S a power of two).
   function automatic logic [WIdxW-1:0] wheel_at(input logic [CntW-1:0] cyc, input logic [CntW-1:0] stage);
-    wheel_at = WIdxW'(cyc - stage);
+    wheel_at = WIdxW'((cyc - stage) >> $clog2(S));
+  endfunction
+  // Stage s holds a wheel in front of its register (the coming edge writes wheel wheel_at()).
+  function automatic logic active(input logic [CntW-1:0] cyc, input int stage);
+    int d;
+    d = 0;
+    d[CntW-1:0] = cyc;
+    d = d - stage;
+    active = d >= 0 && d % S == 0 && d / S < Wheels;
   endfunction
   // Stage s writes wheel w at the coming edge.
   function automatic logic writes(input logic [CntW-1:0] cyc, input int stage, input int w);
-    writes = cyc == CntW'(stage + w);
+    writes = cyc == CntW'(stage + S * w);
   endfunction
 
   // ---------------------------------------------------------------- request register
@@ -267,7 +281,7 @@ module tva_setup #(
   // ---- the reciprocal core shared by 1/V, 1/y and 1/h (tva_fx_recip_core: each input
   // left-aligned in the widest format gives that format's q and mantissa reciprocal; one
   // denormalisation per format). Issue slots (the input sampled at the edge after cyc_q): 1/V
-  // at cyc_q = 1, 1/y at StY + 1 + i, 1/h at StH + RecHDelay + 1 + i; each result is on its
+  // at cyc_q = 1, 1/h at StH + 1 + S i, 1/y at StY + 1 + S i; each result is on its
   // denormaliser's output RecLat edges after its sampling edge, as from a unit of its own.
   localparam int RecCoreW = (SpeedW > HW) ? ((SpeedW > YW) ? SpeedW : YW) : ((HW > YW) ? HW : YW);
   localparam int RecQzW = $clog2(RecCoreW) + 1;
@@ -276,7 +290,6 @@ module tva_setup #(
   logic [RecNrW-1:0]   rec_y;
   logic [RecQzW-1:0]   rec_qz;
   logic [SpeedW-1:0]   v_c;
-  logic [HW-1:0]       h_rec;  // h delayed to its issue slots
   tva_fx_recip_core #(.InW(RecCoreW)) u_recip_core (.clk_i(clk_i), .x_i(rec_x), .y_o(rec_y), .qz_o(rec_qz));
 
   // V = max(v, v_min); 1/V held from edge 2 + RecLat on (its result is on the denormaliser
@@ -349,6 +362,23 @@ module tva_setup #(
   tva_setup_sca u_sca (.clk_i(clk_i), .ttc_i(ttc_d), .mzref_i(req_mzref_q), .sca_o(sca_o));
 
   // ---------------------------------------------------------------- wheel pipeline
+  // Two multipliers shared by stages whose wheels never meet (their numbers differ modulo S, or
+  // by at least S Wheels): sh_a x sh_b (unsigned, 18 x up to 28 bits) for dfz = Fz InvFz0,
+  // Ck = Fz h, kl = mu (1/h) and gain = (d/2) Ck; wd_a x wd_b (unsigned 24 x 28) for h = lin
+  // exp and coef Ck. Each user takes the low bits of the product (exact: its operands are the
+  // shared ones zero-extended). The operand multiplexers follow the stages (end of the file).
+  localparam int ShAW = 18;
+  localparam int ShBW = 28;
+  localparam int WdAW = 24;
+  localparam int WdBW = 28;
+  logic [ShAW-1:0] sh_a;
+  logic [ShBW-1:0] sh_b;
+  logic [ShAW+ShBW-1:0] sh_p;
+  logic [WdAW-1:0] wd_a;
+  logic [WdBW-1:0] wd_b;
+  logic [WdAW+WdBW-1:0] wd_p;
+  tva_fx_mul #(.AW(ShAW), .AS(0), .BW(ShBW), .BS(0)) u_sh_mul (.a_i(sh_a), .b_i(sh_b), .p_o(sh_p));
+  tva_fx_mul #(.AW(WdAW), .AS(0), .BW(WdBW), .BS(0)) u_wd_mul (.a_i(wd_a), .b_i(wd_b), .p_o(wd_p));
   // Request fields of the wheel in front of a stage.
   logic [WIdxW-1:0]  w_dfz, w_ck;
   logic [FzW-1:0]    fz_dfz, fz_ck;
@@ -366,8 +396,7 @@ module tva_setup #(
   logic [DfzPW-1:0]        dfz_p;
   logic signed [DfzSW-1:0] dfz_s;
   logic [DfzW-1:0]         dfz_d, dfz_q;
-  tva_fx_mul #(.AW(FzW), .AS(0), .BW(tva_cfg_pkg::InvFz0W), .BS(0)) u_dfz_mul (
-    .a_i(fz_dfz), .b_i(InvFz0), .p_o(dfz_p));
+  assign dfz_p = sh_p[DfzPW-1:0];
   assign dfz_s = signed'(DfzSW'(dfz_p)) - (DfzSW'(1) <<< DfzPF);
   tva_fx_quant #(.InW(DfzSW), .InF(DfzPF), .InS(1'b1), .OutW(DfzW), .OutF(DfzF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_dfz_q (
     .a_i(dfz_s), .y_o(dfz_d));
@@ -403,8 +432,8 @@ module tva_setup #(
   logic [ExpSmallW-1:0] e_w;
   logic [LinW-1:0]      lin_e;
   // exp_small and exp_neg share one 2^f core (tva_fx_exp2_frac): wheel i's f of exp_small is in
-  // the unit's stage-1 register while cyc_q = StArg + 2 + i, exp_neg's while cyc_q = StY + 2 + i,
-  // so the core takes exp_neg's from cyc_q = StY + 2 on (checked below: the windows are apart).
+  // the unit's stage-1 register while cyc_q = StArg + 2 + S i, exp_neg's while cyc_q = StY + 2 +
+  // S i (StY - StArg is not a multiple of S: checked above).
   localparam int CoreFW = tva_cfg_pkg::ExpZF;
   localparam int CoreSideW = tva_cfg_pkg::ExpCoreSideW;
   localparam int CoreE2W = tva_cfg_pkg::Exp2RomW;
@@ -412,7 +441,7 @@ module tva_setup #(
   logic [CoreSideW-1:0] core_side_small, core_side_neg, core_side_in, core_side_out;
   logic [CoreE2W-1:0]   core_e2;
   logic                 core_neg;
-  assign core_neg = cyc_q >= CntW'(StY + 2);
+  assign core_neg = active(cyc_q, StY + 2);
   assign core_f = core_neg ? core_f_neg : core_f_small;
   assign core_side_in = core_neg ? core_side_neg : core_side_small;
   tva_fx_exp2_frac #(.FW(CoreFW), .E2W(CoreE2W), .SideW(CoreSideW)) u_exp2_core (
@@ -428,7 +457,7 @@ module tva_setup #(
   localparam int HPF = LinF + tva_cfg_pkg::ExpSmallF;
   logic [HPW-1:0] h_p;
   logic [HW-1:0]  h_d, h_q;
-  tva_fx_mul #(.AW(LinW), .AS(0), .BW(ExpSmallW), .BS(0)) u_h_mul (.a_i(lin_e), .b_i(e_w), .p_o(h_p));
+  assign h_p = wd_p[HPW-1:0];
   tva_fx_quant #(.InW(HPW), .InF(HPF), .InS(1'b0), .OutW(HW), .OutF(HF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_h_q (
     .a_i(h_p), .y_o(h_d));
   always_ff @(posedge clk_i) h_q <= h_d;
@@ -448,7 +477,7 @@ module tva_setup #(
   logic [C2PW-1:0]          c2_p;
   logic signed [CoefSW-1:0] coef_s;
   logic [CoefW-1:0]         coef_d, coef_q;
-  tva_fx_mul #(.AW(FzW), .AS(0), .BW(HW), .BS(0)) u_ck_mul (.a_i(fz_ck), .b_i(h_q), .p_o(ck_p));
+  assign ck_p = sh_p[CkPW-1:0];
   tva_fx_quant #(.InW(CkPW), .InF(CkPF), .InS(1'b0), .OutW(CkW), .OutF(CkF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_ck_q (
     .a_i(ck_p), .y_o(ck_d));
   assign k1 = K1W'(signed'(kappa_ck)) + (K1W'(1) <<< KappaF);
@@ -470,9 +499,7 @@ module tva_setup #(
   logic [KlimW-1:0] kl_d;
   tva_fx_recip_denorm #(.InW(HW), .InF(HF), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF), .CoreQzW(RecQzW))
     u_recip_h (.clk_i(clk_i), .y_i(rec_y), .qz_i(rec_qz), .y_o(inv_h));
-  tva_delay #(.W(HW), .N(RecHDelay)) u_h_rec_dly (.clk_i(clk_i), .d_i(h_q), .q_o(h_rec));
-  tva_fx_mul #(.AW(MuW), .AS(0), .BW(InvHW), .BS(0)) u_kl_mul (
-    .a_i(req_mu_q), .b_i(inv_h), .p_o(kl_p));
+  assign kl_p = sh_p[KlPW-1:0];
   tva_fx_quant #(.InW(KlPW), .InF(KlPF), .InS(1'b0), .OutW(KlimW), .OutF(tva_cfg_pkg::KlimF), .OutS(1'b0), .Round(1), .Sat(1'b1))
     u_kl_q (.a_i(kl_p), .y_o(kl_d));
 
@@ -484,9 +511,8 @@ module tva_setup #(
   logic [PPW-1:0]   p_d, p_q;
   logic [GnPW-1:0]  gn_p;
   logic [GainW-1:0] gn_d;
-  tva_fx_mul #(.AW(CoefW), .AS(0), .BW(CkW), .BS(0)) u_p_mul (.a_i(coef_q), .b_i(ck_q), .p_o(p_d));
-  tva_fx_mul #(.AW(tva_cfg_pkg::HalfTrackW), .AS(0), .BW(CkW), .BS(0)) u_gn_mul (
-    .a_i(HalfTrack), .b_i(ck_q), .p_o(gn_p));
+  assign p_d = wd_p[PPW-1:0];
+  assign gn_p = sh_p[GnPW-1:0];
   tva_fx_quant #(.InW(GnPW), .InF(GnPF), .InS(1'b0), .OutW(GainW), .OutF(tva_cfg_pkg::GainF), .OutS(1'b1), .Round(1), .Sat(1'b1))
     u_gn_q (.a_i(gn_p), .y_o(gn_d));
   always_ff @(posedge clk_i) p_q <= p_d;
@@ -504,7 +530,7 @@ module tva_setup #(
   // the shared reciprocal core's input (issue slots above)
   always_comb begin
     if (cyc_q == CntW'(1)) rec_x = {v_c, {(RecCoreW - SpeedW){1'b0}}};
-    else if (cyc_q >= CntW'(StH + RecHDelay + 1)) rec_x = {h_rec, {(RecCoreW - HW){1'b0}}};
+    else if (active(cyc_q, StH + 1)) rec_x = {h_q, {(RecCoreW - HW){1'b0}}};
     else rec_x = {y_q, {(RecCoreW - YW){1'b0}}};
   end
 
@@ -598,31 +624,50 @@ module tva_setup #(
   // ---------------------------------------------------------------- response form
   // G chain: entry k of gch holds G_k of the wheel at stage StGamma + k (G_0 = Gamma; GmT =
   // GammaT, checked above). G_k = GmT(Phi G_{k-1}) (product F = PhiF + GmF).
+  // One multiplier for the chain: stage StGamma + k holds a wheel at most every S clocks and
+  // S >= Horizon, so at most one k is in front of its register at a time.
   localparam int GkPW = PhiW + GmW;
   logic [Horizon*GmW-1:0] gch_d, gch_q;
+  logic [PhiW-1:0] gk_a;
+  logic [GmW-1:0]  gk_b;
+  logic [GkPW-1:0] gk_p;
+  always_comb begin
+    gk_a = phi_o[wheel_at(cyc_q, CntW'(StGamma + 1))*PhiW +: PhiW];
+    gk_b = gch_q[0 +: GmW];
+    for (int k = 2; k < Horizon; k++) begin
+      if (active(cyc_q, StGamma + k)) begin
+        gk_a = phi_o[wheel_at(cyc_q, CntW'(StGamma + k))*PhiW +: PhiW];
+        gk_b = gch_q[(k-1)*GmW +: GmW];
+      end
+    end
+  end
+  tva_fx_mul #(.AW(PhiW), .AS(0), .BW(GmW), .BS(0)) u_gk_mul (.a_i(gk_a), .b_i(gk_b), .p_o(gk_p));
   assign gch_d[0 +: GmW] = gamma_d;
   for (genvar k = 1; k < Horizon; k++) begin : g_gk
-    logic [WIdxW-1:0] w;
-    logic [PhiW-1:0]  phi_k;
-    logic [GkPW-1:0]  gk_p;
-    assign w = wheel_at(cyc_q, CntW'(StGamma + k));
-    assign phi_k = phi_o[w*PhiW +: PhiW];
-    tva_fx_mul #(.AW(PhiW), .AS(0), .BW(GmW), .BS(0)) u_gk_mul (
-      .a_i(phi_k), .b_i(gch_q[(k-1)*GmW +: GmW]), .p_o(gk_p));
     tva_fx_quant #(.InW(GkPW), .InF(PhiF + GmF), .InS(1'b0), .OutW(GmW), .OutF(GmF), .OutS(1'b0), .Round(1), .Sat(1'b1))
       u_gk_q (.a_i(gk_p), .y_o(gch_d[k*GmW +: GmW]));
   end
   always_ff @(posedge clk_i) gch_q <= gch_d;
 
   // M_m = MCoefT(g G_m) at stage StM0 + m (product F = GainF + GmF, signed).
+  // (one multiplier, as the G chain)
   localparam int MmPW = GainW + GmW;
   logic [Horizon*MCoefW-1:0] mc_d;
+  logic [GainW-1:0] mm_a;
+  logic [GmW-1:0]   mm_b;
+  logic [MmPW-1:0]  mm_p;
+  always_comb begin
+    mm_a = gain_o[wheel_at(cyc_q, CntW'(StM0))*GainW +: GainW];
+    mm_b = gch_q[0 +: GmW];
+    for (int m = 1; m < Horizon; m++) begin
+      if (active(cyc_q, StM0 + m)) begin
+        mm_a = gain_o[wheel_at(cyc_q, CntW'(StM0 + m))*GainW +: GainW];
+        mm_b = gch_q[m*GmW +: GmW];
+      end
+    end
+  end
+  tva_fx_mul #(.AW(GainW), .AS(1), .BW(GmW), .BS(0)) u_mm_mul (.a_i(mm_a), .b_i(mm_b), .p_o(mm_p));
   for (genvar m = 0; m < Horizon; m++) begin : g_mm
-    logic [WIdxW-1:0] w;
-    logic [MmPW-1:0]  mm_p;
-    assign w = wheel_at(cyc_q, CntW'(StM0 + m));
-    tva_fx_mul #(.AW(GainW), .AS(1), .BW(GmW), .BS(0)) u_mm_mul (
-      .a_i(gain_o[w*GainW +: GainW]), .b_i(gch_q[m*GmW +: GmW]), .p_o(mm_p));
     tva_fx_quant #(.InW(MmPW), .InF(GainF + GmF), .InS(1'b1), .OutW(MCoefW), .OutF(MCoefF), .OutS(1'b1), .Round(1), .Sat(1'b1))
       u_mm_q (.a_i(mm_p), .y_o(mc_d[m*MCoefW +: MCoefW]));
   end
@@ -636,18 +681,22 @@ module tva_setup #(
   assign w_x0 = wheel_at(cyc_q, CntW'(StX0 + 1));
   tva_fx_quant #(.InW(KappaW), .InF(KappaF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
     u_xs0_q (.a_i(x0_o[w_x0*KappaW +: KappaW]), .y_o(xs0));
-  for (genvar j = 0; j < Horizon; j++) begin : g_xj
-    logic [WIdxW-1:0] w;
-    logic [XAccW-1:0] x_prev;
-    logic [XjPW-1:0]  xj_p;
-    assign w = wheel_at(cyc_q, CntW'(StX0 + 1 + j));
-    if (j == 0) begin : g_first
-      assign x_prev = xs0;
-    end else begin : g_next
-      assign x_prev = xch_q[(j-1)*XAccW +: XAccW];
+  // (one multiplier, as the G chain)
+  logic [PhiW-1:0]  xj_a;
+  logic [XAccW-1:0] xj_b;
+  logic [XjPW-1:0]  xj_p;
+  always_comb begin
+    xj_a = phi_o[wheel_at(cyc_q, CntW'(StX0 + 1))*PhiW +: PhiW];
+    xj_b = xs0;
+    for (int j = 1; j < Horizon; j++) begin
+      if (active(cyc_q, StX0 + 1 + j)) begin
+        xj_a = phi_o[wheel_at(cyc_q, CntW'(StX0 + 1 + j))*PhiW +: PhiW];
+        xj_b = xch_q[(j-1)*XAccW +: XAccW];
+      end
     end
-    tva_fx_mul #(.AW(PhiW), .AS(0), .BW(XAccW), .BS(1)) u_xj_mul (
-      .a_i(phi_o[w*PhiW +: PhiW]), .b_i(x_prev), .p_o(xj_p));
+  end
+  tva_fx_mul #(.AW(PhiW), .AS(0), .BW(XAccW), .BS(1)) u_xj_mul (.a_i(xj_a), .b_i(xj_b), .p_o(xj_p));
+  for (genvar j = 0; j < Horizon; j++) begin : g_xj
     tva_fx_quant #(.InW(XjPW), .InF(PhiF + XAccF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
       u_xj_q (.a_i(xj_p), .y_o(xch_d[j*XAccW +: XAccW]));
   end
@@ -656,21 +705,70 @@ module tva_setup #(
   // MzX_{j+1} = MzAccT(sum_i g_i X_{j+1,i}): at stage StX0 + 2 + j each wheel adds its exact
   // product (F = GainF + XAccF = MzXSumF) to a running sum in MzXSumT (wheel 0 starts it, the
   // sum of the four is exact in that type whatever the order); wheel Wheels-1's sum is rounded.
+  // (one multiplier, as the G chain; each running sum holds between its wheels)
   localparam int GxPW = GainW + XAccW;
+  logic [GainW-1:0] gx_a;
+  logic [XAccW-1:0] gx_b;
+  logic [GxPW-1:0]  gx_p;
+  always_comb begin
+    gx_a = gain_o[wheel_at(cyc_q, CntW'(StX0 + 2))*GainW +: GainW];
+    gx_b = xch_q[0 +: XAccW];
+    for (int j = 1; j < Horizon; j++) begin
+      if (active(cyc_q, StX0 + 2 + j)) begin
+        gx_a = gain_o[wheel_at(cyc_q, CntW'(StX0 + 2 + j))*GainW +: GainW];
+        gx_b = xch_q[j*XAccW +: XAccW];
+      end
+    end
+  end
+  tva_fx_mul #(.AW(GainW), .AS(1), .BW(XAccW), .BS(1)) u_gx_mul (.a_i(gx_a), .b_i(gx_b), .p_o(gx_p));
   for (genvar j = 0; j < Horizon; j++) begin : g_mzx
     logic [WIdxW-1:0]   w;
-    logic [GxPW-1:0]    gx_p;
     logic [MzXSumW-1:0] acc_d, acc_q;
     logic [MzAccW-1:0]  mzx_d;
     assign w = wheel_at(cyc_q, CntW'(StX0 + 2 + j));
-    tva_fx_mul #(.AW(GainW), .AS(1), .BW(XAccW), .BS(1)) u_gx_mul (
-      .a_i(gain_o[w*GainW +: GainW]), .b_i(xch_q[j*XAccW +: XAccW]), .p_o(gx_p));
     assign acc_d = ((w == '0) ? '0 : acc_q) + MzXSumW'(signed'(gx_p));
     tva_fx_quant #(.InW(MzXSumW), .InF(MzXSumF), .InS(1'b1), .OutW(MzAccW), .OutF(MzAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
       u_mzx_q (.a_i(acc_d), .y_o(mzx_d));
     always_ff @(posedge clk_i) begin
-      acc_q <= acc_d;
+      if (active(cyc_q, StX0 + 2 + j)) acc_q <= acc_d;
       if (writes(cyc_q, StX0 + 2 + j, Wheels - 1)) mzx_o[j*MzAccW +: MzAccW] <= mzx_d;
+    end
+  end
+
+  // ---------------------------------------------------------------- shared multipliers' operands
+  if (FzW > ShAW || MuW > ShAW || tva_cfg_pkg::HalfTrackW > ShAW || tva_cfg_pkg::InvFz0W > ShBW
+      || HW > ShBW || InvHW > ShBW || CkW > ShBW || LinW > WdAW || CoefW > WdAW
+      || ExpSmallW > WdBW || CkW > WdBW) begin : g_check_shared_widths
+    $error("tva_setup: an operand is wider than its shared multiplier");
+  end
+  // users of one multiplier must never hold a wheel at the same clock
+  function automatic bit meet(input int s1, input int s2);
+    int d;
+    d = (s1 > s2) ? s1 - s2 : s2 - s1;
+    meet = d % S == 0 && d < S * Wheels;
+  endfunction
+  if (meet(StDfz, StCk) || meet(StDfz, StKl) || meet(StDfz, StP) || meet(StCk, StKl)
+      || meet(StCk, StP) || meet(StKl, StP) || meet(StH, StP)) begin : g_check_shared_slots
+    $error("tva_setup: two users of a shared multiplier hold wheels at the same clock");
+  end
+  always_comb begin
+    sh_a = ShAW'(fz_dfz);
+    sh_b = ShBW'(InvFz0);
+    if (active(cyc_q, StCk)) begin
+      sh_a = ShAW'(fz_ck);
+      sh_b = ShBW'(h_q);
+    end else if (active(cyc_q, StKl)) begin
+      sh_a = ShAW'(req_mu_q);
+      sh_b = ShBW'(inv_h);
+    end else if (active(cyc_q, StP)) begin
+      sh_a = ShAW'(HalfTrack);
+      sh_b = ShBW'(ck_q);
+    end
+    wd_a = WdAW'(lin_e);
+    wd_b = WdBW'(e_w);
+    if (active(cyc_q, StP)) begin
+      wd_a = WdAW'(coef_q);
+      wd_b = WdBW'(ck_q);
     end
   end
 

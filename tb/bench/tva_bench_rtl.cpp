@@ -66,8 +66,8 @@ int run(int argc, char** argv) {
   const long long cycles = static_cast<long long>(core.max_cycles());
   const int model = hls::solve_cycles();
   const int evaluations = C::particles * (C::iterations + 1);
-  const int lanes = 1;  // particles entering the evaluator per clock
-  const int bound = evaluations / lanes + C::eval_latency;
+  const int interval = C::eval_interval;  // clocks per particle entering the evaluator
+  const int bound = evaluations * interval + C::eval_latency;
   const int drains = (C::iterations + 1) * C::eval_latency - C::eval_latency;
   std::printf("cycles per solve (RTL)      %lld (min %llu, max %llu over %llu solves)\n", cycles,
               static_cast<unsigned long long>(core.min_cycles()),
@@ -77,10 +77,10 @@ int run(int argc, char** argv) {
   std::printf("paper                       %.0f cycles -> %.1fx fewer\n", kPaperCycles, kPaperCycles / static_cast<double>(cycles));
   std::printf("solve time at %.0f MHz       %.2f us (paper %.3f ms)\n", kClockMhz,
               static_cast<double>(cycles) / kClockMhz, kPaperCycles / kClockMhz / 1000.0);
-  std::printf("bound (evaluations / lanes + pipeline depth) = %d / %d + %d = %d; this design is %.2fx it:\n"
+  std::printf("bound (evaluations x clocks per particle + pipeline depth) = %d x %d + %d = %d; this design is %.2fx it:\n"
               "  set-up %d + synchronous-gbest drains %d (L = %d cycles after each of the first %d of the I + 1 iterations)"
               " + final %d\n",
-              evaluations, lanes, C::eval_latency, bound, static_cast<double>(cycles) / bound,
+              evaluations, interval, C::eval_latency, bound, static_cast<double>(cycles) / bound,
               hls::setup_cycles(), drains, C::eval_latency, C::iterations, hls::kFinalCycles);
   std::printf("Verilator speed             %.3g cycles/s back to back, %.3g cycles/s in the closed loop (%s, %.2f s)\n",
               solve_rate, loop_rate, scn.c_str(), r.wall_s);
