@@ -1,7 +1,7 @@
 # rtl/swarm: the pipelined particle evaluator (move, repair, cost) and the PSO control with the
 # particle memories (README.md). One tva_rtl_unit per unit top (see rtl/CMakeLists.txt).
 
-# ---- evaluator: one particle per clock, EvalLatency - 1 register stages
+# ---- evaluator: one horizon step of a particle per clock, EvalLatency - 1 register stages
 set(TVA_RTL_EVAL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_eval_move.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_eval_c2t.sv
