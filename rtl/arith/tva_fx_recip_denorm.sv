@@ -23,7 +23,7 @@ module tva_fx_recip_denorm #(
   localparam int QW   = $clog2(InW);
   localparam int QzW  = QW + 1;
   localparam int BigW = NrW + InW - 1;
-  localparam int DOut = NrF + I - 1 - OutF;           // > 0: AC_RND drops DOut bits
+  localparam int BigF = NrF + I - 1;                  // fraction bits of y << q
 
   if (CoreQzW < QzW || NrW != tva_cfg_pkg::RecipNrW) begin : g_check_widths
     $error("tva_fx_recip_denorm: the core's q must hold this format's");
@@ -41,18 +41,11 @@ module tva_fx_recip_denorm #(
   logic [BigW-1:0] big;
   assign big = BigW'(y_i) << q_n;
 
-  logic [OutW-1:0] out_d;
-  if (DOut > 0) begin : g_round
-    localparam int RW = BigW - DOut + 1;
-    logic [RW-1:0] r;
-    assign r = RW'(({1'b0, big} + ((BigW + 1)'(1) << (DOut - 1))) >> DOut);
-    assign out_d = (zero_n || r > RW'({OutW{1'b1}})) ? '1 : OutW'(r);
-  end else begin : g_exact
-    localparam int RW = BigW - DOut;
-    logic [RW-1:0] r;
-    assign r = RW'(big) << (-DOut);
-    assign out_d = (zero_n || r > RW'({OutW{1'b1}})) ? '1 : OutW'(r);
-  end
+  // AC_RND, AC_SAT into Out (the project's narrowing); x = 0 gives Out's maximum
+  logic [OutW-1:0] r, out_d;
+  tva_fx_quant #(.InW(BigW), .InF(BigF), .InS(1'b0), .OutW(OutW), .OutF(OutF), .OutS(1'b0),
+                 .Round(1), .Sat(1'b1)) u_q_out (.a_i(big), .y_o(r));
+  assign out_d = zero_n ? '1 : r;
 
   logic [OutW-1:0] out_q;
   always_ff @(posedge clk_i) begin

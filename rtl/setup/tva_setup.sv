@@ -363,14 +363,18 @@ module tva_setup #(
 
   // ---------------------------------------------------------------- wheel pipeline
   // Two multipliers shared by stages whose wheels never meet (their numbers differ modulo S, or
-  // by at least S Wheels): sh_a x sh_b (unsigned, 18 x up to 28 bits) for dfz = Fz InvFz0,
+  // by at least S Wheels): sh_a x sh_b (unsigned, 18 x 28 bits) for dfz = Fz InvFz0,
   // Ck = Fz h, kl = mu (1/h) and gain = (d/2) Ck; wd_a x wd_b (unsigned 24 x 28) for h = lin
   // exp and coef Ck. Each user takes the low bits of the product (exact: its operands are the
   // shared ones zero-extended). The operand multiplexers follow the stages (end of the file).
-  localparam int ShAW = 18;
-  localparam int ShBW = 28;
-  localparam int WdAW = 24;
-  localparam int WdBW = 28;
+  // widths: the widest of the users' operands
+  localparam int ShA1 = (FzW > MuW) ? FzW : MuW;
+  localparam int ShAW = (ShA1 > tva_cfg_pkg::HalfTrackW) ? ShA1 : tva_cfg_pkg::HalfTrackW;
+  localparam int ShB1 = (tva_cfg_pkg::InvFz0W > HW) ? tva_cfg_pkg::InvFz0W : HW;
+  localparam int ShB2 = (InvHW > CkW) ? InvHW : CkW;
+  localparam int ShBW = (ShB1 > ShB2) ? ShB1 : ShB2;
+  localparam int WdAW = (LinW > CoefW) ? LinW : CoefW;
+  localparam int WdBW = (ExpSmallW > CkW) ? ExpSmallW : CkW;
   logic [ShAW-1:0] sh_a;
   logic [ShBW-1:0] sh_b;
   logic [ShAW+ShBW-1:0] sh_p;
@@ -736,11 +740,6 @@ module tva_setup #(
   end
 
   // ---------------------------------------------------------------- shared multipliers' operands
-  if (FzW > ShAW || MuW > ShAW || tva_cfg_pkg::HalfTrackW > ShAW || tva_cfg_pkg::InvFz0W > ShBW
-      || HW > ShBW || InvHW > ShBW || CkW > ShBW || LinW > WdAW || CoefW > WdAW
-      || ExpSmallW > WdBW || CkW > WdBW) begin : g_check_shared_widths
-    $error("tva_setup: an operand is wider than its shared multiplier");
-  end
   // users of one multiplier must never hold a wheel at the same clock
   function automatic bit meet(input int s1, input int s2);
     int d;

@@ -51,7 +51,7 @@ module tva_eval_cost (
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0]    tprev_i,
   input  logic [tva_cfg_pkg::MzW-1:0]                            mzr_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0]    u_i,      // step slice_i of the plan
-  input  logic [1:0]                                             slice_i,
+  input  logic [tva_cfg_pkg::EvalSliceW-1:0]                     slice_i,
   output logic [tva_cfg_pkg::CostW-1:0]                          cost_o
 );
   localparam int H = tva_cfg_pkg::Horizon;
@@ -110,7 +110,7 @@ module tva_eval_cost (
   end
 
   // ---- the step tag down the pipeline: tag_q[s] = slice of the step registered at stage s + 1
-  localparam int SliceW = 2;
+  localparam int SliceW = tva_cfg_pkg::EvalSliceW;
   logic [SliceW-1:0] tag1_q, tag2_q, tag3_q;
   always_ff @(posedge clk_i) begin
     tag1_q <= slice_i;
@@ -193,7 +193,7 @@ module tva_eval_cost (
       logic signed [XSumW-1:0] base, nxt;
       base = first2 ? XSumW'($signed(xs_i[(0*Wheels + i)*XAccW +: XAccW]))
                     : $signed(xc_q[i*XSumW +: XSumW]);
-      nxt = (tag1_q == SliceW'(0)) ? XSumW'($signed(xs_i[(1*Wheels + i)*XAccW +: XAccW]))
+      nxt = first2 ? XSumW'($signed(xs_i[(1*Wheels + i)*XAccW +: XAccW]))
                                    : XSumW'($signed(xs_i[(2*Wheels + i)*XAccW +: XAccW]));
       x_d[i*XSumW +: XSumW] = base + XSumW'($signed(pa_q[i*GuW +: GuW]))
                             + (last2 ? XSumW'($signed(pb_q[i*GuW +: GuW])) : '0);
@@ -203,7 +203,7 @@ module tva_eval_cost (
   always_comb begin
     logic signed [MzSumW-1:0] base, nxt, sa, sb;
     base = first2 ? MzSumW'($signed(mzx_i[0*MzAccW +: MzAccW])) : $signed(mzc_q);
-    nxt = (tag1_q == SliceW'(0)) ? MzSumW'($signed(mzx_i[1*MzAccW +: MzAccW]))
+    nxt = first2 ? MzSumW'($signed(mzx_i[1*MzAccW +: MzAccW]))
                                  : MzSumW'($signed(mzx_i[2*MzAccW +: MzAccW]));
     sa = '0;
     sb = '0;

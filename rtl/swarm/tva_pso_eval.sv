@@ -44,7 +44,7 @@ module tva_pso_eval (
   input  logic [tva_cfg_pkg::MzW-1:0]                         mzr_i,
   // one step of a particle in per clock
   input  logic                                                in_valid_i,
-  input  logic [1:0]                                          in_slice_i,  // horizon step j
+  input  logic [tva_cfg_pkg::EvalSliceW-1:0]                  in_slice_i,  // horizon step j
   input  logic [1:0]                                          in_mode_i,
   input  logic [$clog2(tva_cfg_pkg::Particles)-1:0]           in_idx_i,
   input  logic [tva_cfg_pkg::Dims*tva_cfg_pkg::PosW-1:0]      x_i,
@@ -87,7 +87,7 @@ module tva_pso_eval (
 
   // ---------------------------------------------------------------- valid and tags
   // valid_q[s], slice_q[s]: the step registered at stage s + 1
-  localparam int SliceW = 2;
+  localparam int SliceW = tva_cfg_pkg::EvalSliceW;
   logic [Stages-1:0] valid_q;
   logic [Stages*SliceW-1:0] slice_q;
   logic [Stages*IdxW-1:0] idx_q;

@@ -82,14 +82,14 @@ module tva_swarm (
   localparam logic [SlotW-1:0] SlotLast = SlotW'(Cycles - 1);
   localparam logic [SlotW-1:0] SlotIterDone = SlotW'(T * P + L - 2);  // last write of an iteration
   localparam logic [SlotW-1:0] SlotFeedEnd = SlotW'(T * P);           // first slot after the feed
-  localparam int SliceW = 2;
+  localparam int SliceW = tva_cfg_pkg::EvalSliceW;
   localparam logic [SliceW-1:0] SliceLast = SliceW'(T - 1);
   localparam logic [ItW-1:0] ItLast = ItW'(tva_cfg_pkg::Iterations);
 
   // The schedule needs an iteration of T P + L slots and at least two particles (particle p is
   // read for the next iteration after its write in this one); three coordinates per step, one
   // step per clock.
-  if (Cycles != T * P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H || T != H || T > 4) begin : g_bad_schedule
+  if (Cycles != T * P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H || T != H) begin : g_bad_schedule
     $error("tva_swarm: IterationCycles = EvalInterval Particles + EvalLatency, Particles >= 2, Dims = 3 Horizon, EvalInterval = Horizon");
   end
 
@@ -216,14 +216,14 @@ module tva_swarm (
 
   logic next_valid;
   logic [PIdxW-1:0] next_idx;
-  logic feeding;
-  assign feeding = running && slot_q < SlotFeedEnd;
+  logic in_valid;  // a particle's step enters the evaluator
+  assign in_valid = running && slot_q < SlotFeedEnd;
   always_comb begin
     // Particle p + 1 at the last step of particle p (p < P - 1), particle 0 at the last slot;
     // only where a MOVE follows (iteration 0 does not read positions).
     pt_raddr = slot_q == SlotLast ? '0 : pid_q + PIdxW'(1);
     pt_re = running && (slot_q == SlotLast ? it_q != ItLast
-                        : (feeding && sl_q == SliceLast && pid_q != PIdxW'(P - 1) && !first_iter));
+                        : (in_valid && sl_q == SliceLast && pid_q != PIdxW'(P - 1) && !first_iter));
     // fb[p] one edge before particle p leaves the evaluator
     fb_raddr = next_idx;
     fb_re = running && !first_iter && next_valid;
@@ -276,12 +276,10 @@ module tva_swarm (
   assign warm_given = (in_idx == WarmPrev && has_prev_q) || in_idx == WarmTprev || in_idx == WarmSca;
 
   // ---------------------------------------------------------------- evaluator
-  logic in_valid;
   logic [1:0] in_mode;
   logic [PosVecW-1:0] in_x;
   logic [PosVecW-1:0] gpos_cur_d, gpos_cur_q;  // gbest position of the previous iteration
 
-  assign in_valid = feeding;
   assign in_mode = !first_iter ? ModeMove : (warm_given ? ModeInitGiven : ModeInitRandom);
   assign in_x = first_iter ? warm_x : x_rdata;
   assign rand_next_o = in_valid && sl_q == SliceLast;  // one draw per particle, after its last step
