@@ -330,16 +330,20 @@ struct FxConfigT {
 
   // ---------------------------------------------------------------- schedule (cycle_model.hpp)
   // Latency of the pipelined move + repair + cost evaluator, stage by stage in cycle_model.hpp.
-  static constexpr int eval_latency = 12;
+  static constexpr int eval_latency = 14;
   // Clocks between two particles entering the evaluator (its initiation interval T).
-  // DECISION: T = kHorizon = 3, one horizon step of a particle per clock (rtl/swarm/
-  // tva_pso_eval.sv: three coordinates moved, one step's torques built and repaired, that step's
-  // share of the cost). The resource budget of target.hpp (20,000 LUT6, 64 multipliers for the
-  // core) cannot hold a whole particle per clock (T = 1 took 41,767 LUT6 and 188 multipliers for
-  // the evaluator alone); T = 3 takes about a third, for 37 + 65 x (48 + 12) + 2 = 3,939 cycles
-  // per solve instead of 1,850 (still 88 times fewer than the paper's 344,741). The arithmetic
-  // and so every result stay as they are: only the schedule changes.
-  static constexpr int eval_interval = 3;
+  // DECISION: T = 2 kHorizon = 6, half a horizon step of a particle per clock (rtl/swarm/
+  // tva_pso_eval.sv: two move units take a step's three coordinates over two clocks, one c2t
+  // and two repair units per step, the cost takes the step's wheels in two pairs FL FR | RL RR).
+  // The resource budget of target.hpp (20,000 LUT6, 64 multipliers for the core) cannot hold
+  // the evaluator at one step per clock (T = 3: 17,356 LUT6 and 81 multipliers for the evaluator
+  // alone); two clocks per step halves the evaluator's per-step multipliers. The second wheel
+  // pair of the last step comes one clock after the first, and the cost's weight products and
+  // terminal squares share units over a particle's last clocks, so L is two stages longer (14):
+  // 37 + 65 x (96 + 14) + 2 = 7,189 cycles per solve instead of 3,939 (still 47 times fewer
+  // than the paper's 344,741). The arithmetic and so every result stay as they are: only the schedule
+  // changes.
+  static constexpr int eval_interval = 6;
 };
 
 using FxConfig = FxConfigT<>;

@@ -35,31 +35,37 @@
 //   edge 37, with done_o (MzX_H at edge 9 + 2E + H + S (kWheels - 1) = 36).
 // SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
 // Iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the evaluator
-// pipeline, one horizon step of a particle per clock, T = FxConfig::eval_interval = kHorizon
-// clocks per particle (slots T p .. T p + T - 1); particle p's compare and pbest write (stage L of
-// its last step) is at slot T p + T + L - 2; the synchronous gbest waits for the last particle to
-// leave (slot T P + L - 2), and slot T P + L - 1 hands the iteration's gbest position to the next
-// iteration's moves (double buffer) while particle 0's x, v, pbest are read (registered memory
-// reads); so an iteration takes T P + L cycles. Pipeline stages of a step (L =
-// FxConfig::eval_latency = 12): stages 1..L-1 are the evaluator rtl/swarm/tva_pso_eval.sv (one
-// register each: tva_eval_move 1-2, tva_eval_c2t 3, tva_eval_repair_pass 4-6, tva_eval_cost
-// 7-11), stage L is tva_swarm's compare:
-//   1  lane words -> r1, r2; c1 r1, c2 r2; w V; pbest - X, gbest - X of the step's three
-//      coordinates (iteration 0: lo + R u, or the warm-start coordinates as given)
+// pipeline, half a horizon step of a particle per clock, T = FxConfig::eval_interval = 2 kHorizon
+// clocks per particle (slots T p .. T p + T - 1; slice s = 2 j + h is half h of step j);
+// particle p's compare and pbest write (stage L of its last slice) is at slot T p + T + L - 2;
+// the synchronous gbest waits for the last particle to leave (slot T P + L - 2), and slot T P +
+// L - 1 hands the iteration's gbest position to the next iteration's moves (double buffer) while
+// particle 0's x, v, pbest are read (registered memory reads); so an iteration takes T P + L
+// cycles. Pipeline stages, counted from the second slice (h = 1) of a step (L =
+// FxConfig::eval_latency = 14): stages 1..L-1 are the evaluator rtl/swarm/tva_pso_eval.sv (one
+// register each: tva_eval_move 1-2, tva_eval_c2t 3, repair 4-6, the wheel-pair register 7,
+// tva_eval_cost 8-13), stage L is tva_swarm's compare:
+//   1  lane words -> r1, r2; c1 r1, c2 r2; w V; pbest - X, gbest - X of the step's coordinate c
+//      (two move units; a and b one clock earlier, at h = 0; iteration 0: lo + R u, or the
+//      warm-start coordinates as given)
 //   2  V = w V + c1 r1 (pbest - X) + c2 r2 (gbest - X), clamp to +-vmax; X + V, clamp to the box
 //   3  coords -> torques of the step (FL FR RL rounded, RR by subtraction), box clamp
-//   4  repair pass 1 (residual, free wheels, r (1/n), move)
-//   5  repair pass 2
-//   6  repair pass 3
-//   7  the step's products G_0 u_j and one more G_m u_l, M_0 u_j and one more M_m u_l (all
-//      18x18; rtl/swarm/tva_eval_cost.sv); u^2, du^2 and their sums; torques -> coords of the
-//      repaired step (the position written back)
-//   8  x(k+j+1) = X_{j+1} + sum G u and Mz(k+j+1) = MzX_{j+1} + sum M u, exact (carried over
-//      the steps); running sums of u^2, du^2
-//   9  dead zone d = SlipT(x -+ klim); x(k+3) into XTermT; err = ErrT(Mz_ref - Mz)
-//   10 err^2, d^2 and their running sums; x(k+3)^2
-//   11 weight products, adder tree into CostT (last step)
-//   12 compare with pbest_p (write of x, v, pbest) and the running gbest (last step)
+//   4  repair pass 1 (residual, free wheels, r (1/n), move; repair unit A)
+//   5  repair pass 2 (unit A again: a step takes it on two consecutive clocks)
+//   6  repair pass 3 (unit B); torques -> coords of the repaired step (the position written back)
+//   7  the repaired step held for its wheel pair RL RR (FL FR go on from stage 6 one clock
+//      earlier, as the step's first slice); the cost below is counted for RL RR
+//   8  the pair's G_0 u_j and one more G_m u_l, M_0 u_j and one more M_m u_l (18x18;
+//      rtl/swarm/tva_eval_cost.sv); u^2, du^2 of the pair
+//   9  x(k+j+1) of the pair and Mz(k+j+1) (complete with RL RR), exact (carried over the
+//      steps); running sums of u^2, du^2
+//   10 dead zone d = SlipT(x -+ klim); x(k+3) into XTermT; err = ErrT(Mz_ref - Mz)
+//   11 err^2, d^2 and their running sums; x(k+3)^2 on two shared squarers (FL FR one clock
+//      earlier, RR one clock later)
+//   12 weight products on two shared lanes (energy, rate two clocks earlier, front one clock
+//      earlier); track, slip; rear term RL^2 + RR^2
+//   13 the rear weight, the adder tree into CostT (last step)
+//   14 compare with pbest_p (write of x, v, pbest) and the running gbest (last step)
 // Final response: the last iteration's hand-over slot reads the gbest plan from the pbest memory;
 // output register (1). kFinalCycles = 2: the start register and the output register.
 #ifndef TVA_HLS_ALLOC_CYCLE_MODEL_HPP
@@ -132,16 +138,17 @@ constexpr int solve_cycles() {
 }
 
 // Names of the evaluator's pipeline stages; their number is the latency L.
-inline constexpr std::array<std::string_view, 12> kEvalStages{
+inline constexpr std::array<std::string_view, 14> kEvalStages{
     "move_products", "move_update", "coords_to_torques", "repair_1", "repair_2", "repair_3",
-    "response_products", "x_mz_sums", "dead_zone_err", "squares", "weights_tree", "compare"};
+    "wheel_pair", "response_products", "x_mz_sums", "dead_zone_err", "squares", "weights",
+    "rear_weight_tree", "compare"};
 static_assert(kEvalStages.size() == FxConfig::eval_latency, "the stage list defines L");
 
-// DECISION: the budget of a solve is 4,000 cycles (80 us at 50 MHz, 86 times fewer than the
-// paper's 344,741). It was 2,000 with one particle per clock (1,850 cycles); the resource budget
-// of target.hpp needs the evaluator at one horizon step per clock (config.hpp eval_interval),
-// 37 + 65 x (48 + 12) + 2 = 3,939 cycles.
-inline constexpr int kCycleBudget = 4000;
+// DECISION: the budget of a solve is 8,000 cycles (160 us at 50 MHz, 43 times fewer than the
+// paper's 344,741). It was 4,000 with one horizon step per clock (3,939 cycles); the resource
+// budget of target.hpp needs fewer multipliers in the evaluator and the set-up, so the evaluator
+// takes two clocks per step (config.hpp eval_interval = 6).
+inline constexpr int kCycleBudget = 8000;
 static_assert(solve_cycles() <= kCycleBudget, "one solve must fit the cycle budget");
 
 }  // namespace tva::hls

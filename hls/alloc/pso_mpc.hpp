@@ -502,13 +502,13 @@ class PsoMpcT {
   Response swarm(const Model& m) {
     // The pipeline pragmas below state the initiation interval of the RTL's evaluator (a pragma
     // cannot read a constant; hls/directives/catapult.tcl sets it from FxConfig::eval_interval).
-    static_assert(FxConfig::eval_interval == 3, "hls_pipeline_init_interval in swarm() states eval_interval");
+    static_assert(FxConfig::eval_interval == 6, "hls_pipeline_init_interval in swarm() states eval_interval");
     const auto tt = m.tt_c;
 
     // ---- iteration 0: random positions (every particle draws), warm starts, repair, cost
     [[maybe_unused]] INIT_PARTICLES:
     for (int p = 0; p < P; ++p) {
-      TVA_HLS_PRAGMA(hls_pipeline_init_interval 3)
+      TVA_HLS_PRAGMA(hls_pipeline_init_interval 6)
       std::uint32_t w[D];
       [[maybe_unused]] INIT_DRAW:
       for (int d = 0; d < D; ++d) {
@@ -541,7 +541,7 @@ class PsoMpcT {
     }
     [[maybe_unused]] INIT_EVAL:
     for (int p = 0; p < P; ++p) {
-      TVA_HLS_PRAGMA(hls_pipeline_init_interval 3)
+      TVA_HLS_PRAGMA(hls_pipeline_init_interval 6)
       repair_position<Cfg>(tt, x_[p], u_[p]);
       f_[p] = cost<Cfg>(m, u_[p]);
       fb_[p] = f_[p];
@@ -567,7 +567,7 @@ class PsoMpcT {
     for (int it = 1; it <= Cfg::iterations; ++it) {
       [[maybe_unused]] PARTICLES:
       for (int p = 0; p < P; ++p) {
-        TVA_HLS_PRAGMA(hls_pipeline_init_interval 3)
+        TVA_HLS_PRAGMA(hls_pipeline_init_interval 6)
         std::uint32_t w[D];
         [[maybe_unused]] MOVE_DRAW:
         for (int d = 0; d < D; ++d) {

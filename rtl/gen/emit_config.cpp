@@ -142,11 +142,11 @@ void emit_config(SvEmitter& e) {
 
   e.section("schedule (hls/alloc/cycle_model.hpp)");
   e.int_param("EvalLatency", C::eval_latency, "L: evaluator pipeline stages");
-  e.int_param("EvalInterval", C::eval_interval, "T: clocks per particle (one horizon step per clock)");
+  e.int_param("EvalInterval", C::eval_interval, "T: clocks per particle (half a horizon step per clock)");
   {
     int bits = 1;
     while ((1 << bits) < C::eval_interval) ++bits;
-    e.int_param("EvalSliceW", bits, "width of a step number 0 .. EvalInterval - 1");
+    e.int_param("EvalSliceW", bits, "width of a slice number 0 .. EvalInterval - 1 (step slice / 2, half slice % 2)");
   }
   e.int_param("MulLatency", hls::kMulLatency);
   e.int_param("RecipLatency", hls::kRecipLatency);

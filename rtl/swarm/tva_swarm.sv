@@ -12,14 +12,14 @@
 //
 // Schedule (the edge that samples start_i is edge 1; slot s = 0 .. IterationCycles - 1 of
 // iteration it = 0 .. Iterations is edge 2 + it IterationCycles + s; T = EvalInterval, the
-// evaluator's clocks per particle, one horizon step each):
+// evaluator's clocks per particle, half a horizon step each):
 //   slots T p .. T p + T - 1
-//                      particle p enters the evaluator, step j at slot T p + j (it = 0: random
+//                      particle p enters the evaluator, slice j at slot T p + j (it = 0: random
 //                      or warm-start position; it > 0: MOVE from x, v, xb read one edge earlier
 //                      and the gbest position of iteration it - 1); the lanes advance after the
-//                      last step; x, v, xb of particle p + 1 are read at it.
+//                      last slice; x, v, xb of particle p + 1 are read at it.
 //   slot T p + T + L - 3   fb[p] is read (registered) for the compare.
-//   slot T p + T + L - 2   the evaluator's output of particle p (its last step, latency L - 1)
+//   slot T p + T + L - 2   the evaluator's output of particle p (its last slice, latency L - 1)
 //                      is compared and written: x, v always; fb, xb, ub if it = 0 or cost <
 //                      fb[p]; the running gbest (first particle, then strict <) in particle
 //                      order. This is the L-th stage of the cycle model.
@@ -87,10 +87,10 @@ module tva_swarm (
   localparam logic [ItW-1:0] ItLast = ItW'(tva_cfg_pkg::Iterations);
 
   // The schedule needs an iteration of T P + L slots and at least two particles (particle p is
-  // read for the next iteration after its write in this one); three coordinates per step, one
-  // step per clock.
-  if (Cycles != T * P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H || T != H) begin : g_bad_schedule
-    $error("tva_swarm: IterationCycles = EvalInterval Particles + EvalLatency, Particles >= 2, Dims = 3 Horizon, EvalInterval = Horizon");
+  // read for the next iteration after its write in this one); three coordinates per step, two
+  // slices per step (tva_pso_eval).
+  if (Cycles != T * P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H || T != 2 * H) begin : g_bad_schedule
+    $error("tva_swarm: IterationCycles = EvalInterval Particles + EvalLatency, Particles >= 2, Dims = 3 Horizon, EvalInterval = 2 Horizon");
   end
 
   // Evaluator modes (tva_pso_eval in_mode_i).
@@ -108,7 +108,7 @@ module tva_swarm (
   state_e state_d, state_q;
   logic [SlotW-1:0] slot_d, slot_q;
   logic [PIdxW-1:0] pid_d, pid_q;    // the particle fed at this slot (slot < T P)
-  logic [SliceW-1:0] sl_d, sl_q;     // its step
+  logic [SliceW-1:0] sl_d, sl_q;     // its slice
   logic [ItW-1:0] it_d, it_q;
   logic has_prev_d, has_prev_q;
   logic done_d, done_q;
@@ -216,10 +216,10 @@ module tva_swarm (
 
   logic next_valid;
   logic [PIdxW-1:0] next_idx;
-  logic in_valid;  // a particle's step enters the evaluator
+  logic in_valid;  // a particle's slice enters the evaluator
   assign in_valid = running && slot_q < SlotFeedEnd;
   always_comb begin
-    // Particle p + 1 at the last step of particle p (p < P - 1), particle 0 at the last slot;
+    // Particle p + 1 at the last slice of particle p (p < P - 1), particle 0 at the last slot;
     // only where a MOVE follows (iteration 0 does not read positions).
     pt_raddr = slot_q == SlotLast ? '0 : pid_q + PIdxW'(1);
     pt_re = running && (slot_q == SlotLast ? it_q != ItLast
@@ -282,7 +282,7 @@ module tva_swarm (
 
   assign in_mode = !first_iter ? ModeMove : (warm_given ? ModeInitGiven : ModeInitRandom);
   assign in_x = first_iter ? warm_x : x_rdata;
-  assign rand_next_o = in_valid && sl_q == SliceLast;  // one draw per particle, after its last step
+  assign rand_next_o = in_valid && sl_q == SliceLast;  // one draw per particle, after its last slice
 
   tva_pso_eval u_eval (
     .clk_i,

@@ -22,11 +22,12 @@ TEST(CycleModel, SolveFitsTheBudget) {
   // The set-up table in the header (rtl/setup/tva_setup.sv): 9 + E + G + H + S (kWheels - 1) =
   // 9 + 6 + 7 + 3 + 4 x 3 = 37 cycles with the operator latencies and the wheel spacing S stated
   // there (wheel 3's M_2 = g G_2 is the last output); the swarm (I + 1)(T P + L) + final = 65 x
-  // (3 x 16 + 12) + 2 = 3902.
+  // (6 x 16 + 14) + 2 = 7152.
   EXPECT_EQ(kSetupWheelSpacing, 4);
   EXPECT_EQ(setup_cycles(), 37);
-  EXPECT_EQ(FxConfig::eval_interval, tva::kHorizon);  // one horizon step per clock
-  EXPECT_EQ(c, 3939);
+  EXPECT_EQ(FxConfig::eval_interval, 2 * tva::kHorizon);  // half a horizon step per clock
+  EXPECT_EQ(FxConfig::eval_latency, 14);                  // the stages of kEvalStages
+  EXPECT_EQ(c, 7189);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {

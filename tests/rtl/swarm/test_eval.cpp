@@ -1,7 +1,7 @@
 // test_eval.cpp - tva_pso_eval (rtl/swarm) against move_particle / init_position,
 // repair_position and cost of hls/alloc/pso_mpc.hpp: every output of every particle bit for bit,
-// a particle every EvalInterval clocks (one horizon step per clock), each compared exactly
-// EvalLatency - 1 edges after the edge that sampled its last step (out_valid_o and next_valid_o
+// a particle every EvalInterval clocks (half a horizon step per clock), each compared exactly
+// EvalLatency - 1 edges after the edge that sampled its last slice (out_valid_o and next_valid_o
 // checked on every cycle, so the latency is exact).
 //
 // Models come from setup_model() of realistic requests and of edge-case requests (Tt at and
@@ -46,8 +46,8 @@ constexpr int kDims = Cfg::dims;
 constexpr int kH = kHorizon;
 constexpr int kW = kWheels;
 constexpr int kStages = Cfg::eval_latency - 1;  // register stages of the evaluator
-constexpr int kSlices = Cfg::eval_interval;     // clocks per particle, one horizon step each
-static_assert(kSlices == kHorizon, "the evaluator takes one horizon step per clock");
+constexpr int kSlices = Cfg::eval_interval;     // clocks per particle, half a horizon step each
+static_assert(kSlices == 2 * kHorizon, "the evaluator takes half a horizon step per clock");
 constexpr int kIdxBits = [] {
   int b = 0;
   while ((1 << b) < Cfg::particles) ++b;
@@ -268,7 +268,7 @@ class EvalBench {
     set_bits(t.mzr_i, 0, Cfg::MzT::width, to_raw(m.mzr));
   }
 
-  // Drives one particle for the next kSlices edges (its steps 0 .. H-1), or a bubble of one
+  // Drives one particle for the next kSlices edges (its slices 0 .. 2H-1), or a bubble of one
   // edge when p is null; ticks and checks after every edge.
   bool step(const Particle* p) {
     auto& t = sim_.model();
@@ -380,7 +380,7 @@ class EvalBench {
       const auto got = of_raw<CostT>(bits_of(t.cost_o, 0, CostT::width));
       if (got != e.cost)
         diff << "cost_o = " << show(got) << ", expected " << show(e.cost)
-             << " (stages " << 4 + Cfg::repair_passes << "-" << kStages << ", tva_eval_cost)\n";
+             << " (stages " << 5 + Cfg::repair_passes << "-" << kStages << ", tva_eval_cost)\n";
     }
     if (diff.str().empty()) return true;
     ADD_FAILURE() << "cycle " << sim_.cycle() << " (particle sampled at edge "
