@@ -6,11 +6,14 @@
 //   other free wheels delta; each moved torque is clamped to +-Te_max.
 // Torques t_i at [i*TorqueW +: TorqueW]. Multipliers: r (1/n) is a product by one of the four
 // package constants RecipN1..4Raw selected by n (22 b x 18 b: one 18x18 multiplier on r's low
-// 18 bits and shifted adds for its top 4, tva_mul_limbs); delta (n - 1) is a shift-add
+// 18 bits and shifted adds for its top 4, tva_mul_limbs; with MulSmallW = 0 a second multiplier
+// for the top 4 bits instead, five logic levels fewer); delta (n - 1) is a shift-add
 // (n - 1 <= 3).
 `default_nettype none
 
-module tva_eval_repair_pass (
+module tva_eval_repair_pass #(
+  parameter int MulSmallW = 4  // tva_mul_limbs SmallW of r (1/n): top limbs up to this width in logic
+) (
   input  logic [tva_cfg_pkg::TotalW-1:0]                      ttc_i,
   input  logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] t_i,
   output logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] t_o
@@ -85,7 +88,8 @@ module tva_eval_repair_pass (
   // r (1/n): 18 b unsigned by 22 b signed on one 18x18 multiplier and shifted adds
   // (tva_mul_limbs), exact
   logic [PW-2:0] prod_y;
-  tva_mul_limbs #(.AW(NW), .AS(1'b0), .BW(RW), .BS(1'b1)) u_mul_r (.a_i(recip), .b_i(r), .y_o(prod_y));
+  tva_mul_limbs #(.AW(NW), .AS(1'b0), .BW(RW), .BS(1'b1), .SmallW(MulSmallW))
+    u_mul_r (.a_i(recip), .b_i(r), .y_o(prod_y));
   assign prod = PW'($signed(prod_y));
   tva_fx_quant #(.InW(PW), .InF(PF), .InS(1'b1), .OutW(DW), .OutF(DF), .OutS(1'b1),
                    .Round(2), .Sat(1'b1)) u_q_delta (.a_i(prod), .y_o(delta));

@@ -205,7 +205,10 @@ module tva_pso_eval (
   assign fresh3 = valid_q[MoveStages + C2tStages - 1] && slice_q[(MoveStages + C2tStages - 1)*SliceW];
   logic [UW-1:0] ra_in, ra_d, ra_q, rb_d, rb_q;
   assign ra_in = fresh3 ? c2t_q : ra_q;
-  tva_eval_repair_pass u_pass_a (.ttc_i(ttc_i), .t_i(ra_in), .t_o(ra_d));
+  // unit A's input multiplexer is one logic level in front of a pass: its r (1/n) takes a
+  // second multiplier for r's top bits (MulSmallW = 0) instead of shifted adds, so that its
+  // path stays shorter than unit B's
+  tva_eval_repair_pass #(.MulSmallW(0)) u_pass_a (.ttc_i(ttc_i), .t_i(ra_in), .t_o(ra_d));
   tva_eval_repair_pass u_pass_b (.ttc_i(ttc_i), .t_i(ra_q), .t_o(rb_d));
   always_ff @(posedge clk_i) begin
     ra_q <= ra_d;
