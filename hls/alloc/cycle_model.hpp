@@ -5,34 +5,40 @@
 // two Newton steps of two products each, denormalise); exp 6 (x log2 e, ROM + remainder, three
 // polynomial products, ROM x polynomial and shift). Each unit is pipelined with II = 1.
 //
-// SET-UP (per solve, rtl/setup/tva_setup.sv): the four wheels stream through one pipeline
-// kSetupWheelSpacing = S clocks apart; 1/V, 1/h and 1/y share one reciprocal core (issued once
-// at edge 2, then h and y in slots that differ modulo S), exp_small and exp_neg one 2^f core,
-// each response-form chain one multiplier. Stage s of wheel
-// i is written at edge 1 + s + S i (edge 1 = the request register); a product stage is one
-// register (product and its AC_RND/AC_SAT narrowing, kMulLatency = 1). E = kExpLatency,
-// R = kRecipLatency, G = max(E, R), H = kHorizon:
-//   1                dfz = Fz / Fz0 - 1
-//   2                pkx3 dfz (exp_small issues);  lin = pkx1 + pkx2 dfz
-//   2 + E            exp(pkx3 dfz) out of the unit (lin delayed to meet it)
-//   3 + E            h = lin exp;  1/h issues
-//   4 + E            Ck = Fz h;  coef = c1 + c2 (kappa + 1)
-//   5 + E            coef Ck (exact);  gain = (d/2) side Ck
-//   6 + E            y = coef Ck / V (1/V issued at edge 2, held from 2 + R);  exp_neg, 1/y issue
-//   7 + 2E           Phi = PhiT(exp(-y)) (the PhiT register)
-//   7 + 2E + j       X_j = Phi X_{j-1}, j = 1..H (X_0 = x0 = kappa)
-//   8 + 2E + j       g_i X_{j,i} added to the running sum of MzX_j (exact; wheel 0 starts it);
-//                    wheel 3's pass rounds it into MzX_j
-//   4 + E + R        klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
-//   6 + E + G        y^2, y^3 of the series, exp(-y) and 1/y aligned
-//   7 + E + G        g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
-//   8 + E + G        Gamma = b Ts g (b Ts = BTsCoef / V registered at 2 + R)
-//   8 + E + G + k    G_k = Phi G_{k-1}, k = 1..H-1 (G_0 = Gamma)
-//   9 + E + G + m    M_m = g G_m, m = 0..H-1
-//   beside the wheels: Tt and t_prev clamps, x0, Mz_ref [kNm] at edge 2; SCA warm start (one
-//   product, then compares and adds) at edge 3.
-//   => setup_cycles() = 9 + E + G + H + S (kWheels - 1) = 37: wheel 3's M_{H-1} is written at
-//   edge 37, with done_o (MzX_H at edge 9 + 2E + H + S (kWheels - 1) = 36).
+// SET-UP (per solve, rtl/setup/tva_setup.sv): one product engine (one exact product per clock,
+// 36 x 54 bits on six 18x18 multipliers) under a step sequencer; every product of the set-up,
+// the reciprocal's Newton steps (1/V, 1/h, 1/y) and the 2^f polynomial (exp_small, exp_neg)
+// included, is one step of one clock, its narrowing (AC_RND/AC_SAT of the C++ type) selected by
+// the step. Edge 1 = the request register; the prologue's step p is written at edge 2 + p, then
+// wheel i's step s at edge 2 + P + W i + s (P = kSetupPrologueSteps.size(), W =
+// setup_wheel_steps(), H = kHorizon):
+//   prologue  0      V normalised (leading one, seed ROM);  Mz_ref [kNm];  Tt, t_prev clamps, x0
+//             1..4   1/V: two Newton steps (m y;  y (2 - m y))
+//             5      D = Mz_ref ScaGain (SCA warm start, compares and adds one edge later)
+//             6      b Ts = BTsCoef / V
+//   wheel     0      dfz = Fz / Fz0 - 1
+//             1, 2   pkx3 dfz;  lin = pkx1 + pkx2 dfz
+//             3..8   exp_small: z = x log2 e, t, t^2, t/6, t^3/6 + polynomial, ROM x polynomial
+//             9      coef = c1 + c2 (kappa + 1);  exp = 2^f << m (no product)
+//             10     h = lin exp
+//             11     Ck = Fz h;  h normalised for 1/h
+//             12..15 1/h: two Newton steps
+//             16     coef Ck (exact)
+//             17     klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
+//             18     gain = (d/2) side Ck
+//             19     y = coef Ck / V
+//             20     exp_neg: -z = -y log2 e;  y normalised for 1/y
+//             21..29 1/y's Newton steps (21, 23, 25, 27) between exp_neg's products (22 .. 29)
+//             30     y^2 of the series;  exp(-y) = 2^f >> s (no product)
+//             31     y^3 of the series;  Phi = PhiT(exp(-y))
+//             32, 33 y^2 / 6, y^3 / 24 (exact)
+//             34     g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
+//             35     Gamma = b Ts g (= G_0)
+//             35 + 2k, 36 + 2m     G_k = Phi G_{k-1} (k = 1..H-1), M_m = g G_m (m = 0..H-1)
+//             35 + 2H + 2j, + 1    X_{j+1} = Phi X_j (X_0 = x0), g_i X_{j+1,i} into the exact
+//                                  sum of MzX_{j+1} (wheel 0 starts it, wheel 3 rounds it)
+//   => setup_cycles() = 1 + P + kWheels W = 1 + 7 + 4 x (35 + 4 x 3) = 196: wheel 3's MzX_H is
+//   written at edge 196, with done_o.
 // SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
 // Iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the evaluator
 // pipeline, one horizon step of a particle per clock, T = FxConfig::eval_interval = kHorizon
@@ -76,48 +82,28 @@ inline constexpr int kMulLatency = 1;
 inline constexpr int kRecipLatency = 7;
 inline constexpr int kExpLatency = 6;
 inline constexpr int kFinalCycles = 2;
-// DECISION: in the set-up, wheel i enters a stage kSetupWheelSpacing clocks after wheel i - 1
-// (was 1). With 4 (>= kHorizon, a power of two), the stages of each response-form chain (X, MzX,
-// G, M) never hold a wheel at the same clock, so each chain runs on one multiplier instead of
-// kHorizon (15 of the set-up's 18x18 multipliers), and 1/h and 1/y take distinct slots of one
-// reciprocal core without waiting; the set-up takes 9 clocks more (37).
-inline constexpr int kSetupWheelSpacing = 4;
+// DECISION: the set-up runs on one product engine, one product per clock, instead of a pipeline
+// with a multiplier per product (93.5 18x18 multipliers, 11,668 LUT6 in 37 cycles): the
+// resource budget of target.hpp (core <= 20,000 LUT6, <= 64 multipliers) leaves the set-up 12
+// multipliers and 4,000 LUT6, and it runs once per solve, so it may take more clocks (196).
+// The steps are listed here (the RTL's step tables check their counts against these): the
+// prologue once per request, the wheel body and the response form (four steps per horizon step:
+// G, M, X, MzX) once per wheel.
+inline constexpr std::array<std::string_view, 7> kSetupPrologueSteps{
+    "v_normalise", "v_newton1_my", "v_newton1_y", "v_newton2_my", "v_newton2_y", "sca_d", "bts"};
+inline constexpr std::array<std::string_view, 35> kSetupWheelBodySteps{
+    "dfz", "arg", "lin", "es_z", "es_t", "es_t2", "es_t6", "es_t3_poly", "es_rom_poly", "coef_es_shift",
+    "h", "ck_h_normalise", "h_newton1_my", "h_newton1_y", "h_newton2_my", "h_newton2_y", "coef_ck",
+    "klim", "gain", "y", "en_z_y_normalise", "y_newton1_my", "en_t", "y_newton1_y", "en_t2",
+    "y_newton2_my", "en_t6", "y_newton2_y", "en_t3_poly", "en_rom_poly", "ser_y2_en_shift",
+    "ser_y3_phi", "ser_y2_6", "ser_y3_24", "g"};
+constexpr int setup_wheel_steps() { return static_cast<int>(kSetupWheelBodySteps.size()) + 4 * kHorizon; }
 
-// Set-up latency from the operator latencies (see the SET-UP table above).
+// Set-up latency (see the SET-UP table above).
 constexpr int setup_cycles() {
-  static_assert(kMulLatency == 1, "the set-up RTL registers each product stage once");
+  static_assert(kMulLatency == 1, "the set-up engine's product and its narrowing take one clock");
   const int request = 1;  // edge 1: the request register
-  // One register each: the product stages, and the PhiT narrowing of exp(-y).
-  const int dfz = kMulLatency, arg = kMulLatency, h = kMulLatency, ck = kMulLatency;
-  const int coef_ck = kMulLatency, y = kMulLatency, g = kMulLatency, gamma = kMulLatency;
-  const int inv_h_mu = kMulLatency, phi_reg = 1;
-  const int y_stage = dfz + arg + kExpLatency + h + ck + coef_ck + y;
-  // exp(-y) and 1/y side by side, then g and Gamma.
-  const int g_inputs = kExpLatency > kRecipLatency ? kExpLatency : kRecipLatency;
-  const int gamma_stage = y_stage + g_inputs + g + gamma;
-  // klim chain: dfz, arg, exp_small, h, 1/h, mu / h. 1/h and 1/y issue on one reciprocal core,
-  // exp_small and exp_neg on one 2^f core: their stages must differ modulo the wheel spacing.
-  const int h_stage = dfz + arg + kExpLatency + h;
-  const int klim_stage = h_stage + kRecipLatency + inv_h_mu;
-  static_assert(kSetupWheelSpacing >= kHorizon && (kSetupWheelSpacing & (kSetupWheelSpacing - 1)) == 0,
-                "one multiplier per response-form chain needs a power-of-two spacing >= kHorizon");
-  static_assert((y_stage - h_stage) % kSetupWheelSpacing != 0, "1/h and 1/y slots must differ");
-  static_assert((y_stage - dfz - arg) % kSetupWheelSpacing != 0, "exp_small and exp_neg slots must differ");
-  // Response form: G_1 .. G_{H-1} after Gamma (one product each), then M_{H-1} = g G_{H-1}.
-  const int g_chain = (kHorizon - 1) * kMulLatency, m_product = kMulLatency;
-  const int m_stage = gamma_stage + g_chain + m_product;
-  // X_1 .. X_H after Phi (one product each), then the last g_i X_{H,i} into MzX_H.
-  const int phi_stage = y_stage + kExpLatency + phi_reg;
-  const int x_chain = kHorizon * kMulLatency, mzx_product = kMulLatency;
-  const int mzx_stage = phi_stage + x_chain + mzx_product;
-  // The once-per-request 1/V (issued at edge 2, ready after edge 1 + R) is there for wheel 0's
-  // y stage. M_{H-1} is always the last output (its stage minus MzX_H's is G - E >= 0, minus
-  // Gamma's H, minus klim's 4 + G - R + H), so the RTL's done_o is timed on it.
-  static_assert(request + kRecipLatency + 1 <= y_stage, "1/V must be held for wheel 0's y");
-  static_assert(m_stage >= mzx_stage && m_stage > gamma_stage && m_stage > klim_stage,
-                "M_{H-1} is the last output");
-  const int wheels_stagger = kSetupWheelSpacing * (kWheels - 1);
-  return request + m_stage + wheels_stagger;
+  return request + static_cast<int>(kSetupPrologueSteps.size()) + kWheels * setup_wheel_steps();
 }
 
 template <class Cfg = FxConfig>
@@ -137,11 +123,10 @@ inline constexpr std::array<std::string_view, 12> kEvalStages{
     "response_products", "x_mz_sums", "dead_zone_err", "squares", "weights_tree", "compare"};
 static_assert(kEvalStages.size() == FxConfig::eval_latency, "the stage list defines L");
 
-// DECISION: the budget of a solve is 4,000 cycles (80 us at 50 MHz, 86 times fewer than the
-// paper's 344,741). It was 2,000 with one particle per clock (1,850 cycles); the resource budget
-// of target.hpp needs the evaluator at one horizon step per clock (config.hpp eval_interval),
-// 37 + 65 x (48 + 12) + 2 = 3,939 cycles.
-inline constexpr int kCycleBudget = 4000;
+// DECISION: the budget of a solve is 8,000 cycles (160 us at 50 MHz): the resource budget of
+// target.hpp needs fewer multipliers in the set-up (one product engine, 196 cycles) and in the
+// evaluator, which both take more clocks. (It was 4,000, and 2,000 before.)
+inline constexpr int kCycleBudget = 8000;
 static_assert(solve_cycles() <= kCycleBudget, "one solve must fit the cycle budget");
 
 }  // namespace tva::hls

@@ -151,7 +151,9 @@ void emit_config(SvEmitter& e) {
   e.int_param("MulLatency", hls::kMulLatency);
   e.int_param("RecipLatency", hls::kRecipLatency);
   e.int_param("ExpLatency", hls::kExpLatency);
-  e.int_param("SetupWheelSpacing", hls::kSetupWheelSpacing, "set-up: clocks between two wheels in a stage");
+  e.int_param("SetupPrologueSteps", static_cast<long long>(hls::kSetupPrologueSteps.size()),
+              "set-up: engine steps once per request");
+  e.int_param("SetupWheelSteps", hls::setup_wheel_steps(), "set-up: engine steps per wheel");
   e.int_param("SetupCycles", hls::setup_cycles());
   e.int_param("IterationCycles", hls::iteration_cycles());
   e.int_param("FinalCycles", hls::kFinalCycles);

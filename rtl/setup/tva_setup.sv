@@ -13,34 +13,50 @@
 //   xs_o  element (j, i) at [(j*Wheels + i)*XAccW +: XAccW]    X_{j+1}, j = 0..H-1
 //   mzx_o element j      at [j*MzAccW +: MzAccW]               MzX_{j+1}
 //
-// Schedule (hls/alloc/cycle_model.hpp setup_cycles() states the same): the four wheels stream
-// through one pipeline one clock apart; stage s of wheel i is written at edge 1 + s + i. Every
-// product stage is one register (tva_cfg_pkg::MulLatency = 1); the reciprocal and exp units
-// (rtl/arith, II = 1) take RecipLatency / ExpLatency stages; exp_small and exp_neg run on one
-// 2^f core (their uses are ten clocks apart):
-//   StDfz            dfz = Fz / Fz0 - 1
-//   StArg            arg = pkx3 dfz (into exp_small), lin = pkx1 + pkx2 dfz
-//   StE = StArg + E  exp(arg) out of the unit (lin delayed to meet it)
-//   StH              h = lin exp(arg);  1/h issues
-//   StCk             Ck = Fz h -> ck_o;  coef = c1 + c2 (kappa + 1)
-//   StP              coef Ck (exact);  gain = +-(d/2) Ck -> gain_o
-//   StY              y = coef Ck / V;  exp(-y) and 1/y issue
-//   StPhiO           Phi = PhiT(exp(-y)) -> phi_o
-//   StKl             klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
-//   StSer            y^2, y^3 of the series (y < 2^SmallYLog2), beside exp(-y) and 1/y
-//   StG              g = series or (1 - exp(-y)) / y
-//   StGamma          Gamma = b Ts g -> gamma_o
-//   StGamma + k      G_k = Phi G_{k-1} -> gm_o (k = 1..H-1, G_0 = Gamma)
-//   StM0 + m         M_m = g G_m -> mc_o (StM0 = StGamma + 1, m = 0..H-1); wheel Wheels-1's
-//                    M_{H-1} is the last output, at edge SetupCycles
-//   StX0 + j         X_j = Phi X_{j-1} -> xs_o (StX0 = StPhiO, j = 1..H, X_0 = x0)
-//   StX0 + 1 + j     g_i X_{j,i} added to the exact running sum of MzX_j (wheel 0 starts it);
-//                    wheel Wheels-1 rounds it -> mzx_o
-// Phi, g and x0 of the wheel in front of a response-form stage are read from the output
-// registers (written earlier in the same set-up); G and X travel down their own pipelines.
-// 1/V (the shared reciprocal core's first slot, then held), b Ts = BTsCoef / V, the clamps of
-// Tt and t_prev, x0, Mz_ref [kNm] and the SCA warm start are computed once per request beside
-// the wheel pipeline.
+// Architecture: one product engine and a step sequencer. The engine forms one exact signed
+// product ea x eb per clock (36 x 54 bits: two 18 x 54 limb products, six 18x18 multipliers,
+// the only multipliers of the block); every product of the set-up, including the Newton steps
+// of the reciprocal (1/V, 1/h, 1/y) and the polynomial of 2^f (exp_small, exp_neg), is one
+// engine step. A step drives the engine's operands (an AND-OR over the one-hot step register)
+// and loads its own register through its own narrowing of the product (tva_fx_quant, or the
+// rounding of the unit it belongs to, as in rtl/arith), so each result register keeps the C++
+// type of its value. The prologue (NP steps) runs once per request, then the wheel steps (NW
+// each) run for wheel 0, 1, .., Wheels-1 in turn: done_o after edge 1 + NP + Wheels NW
+// (hls/alloc/cycle_model.hpp setup_cycles(), same step tables).
+//   prologue (step p written at edge 2 + p)
+//     0       V = max(v, v_min) normalised (leading one, seed ROM); Mz_ref [kNm] = Mz_ref
+//             InvScale; Tt and t_prev clamps, x0
+//     1 .. 4  1/V: two Newton steps (m y, then y (2 - m y))
+//     5       D = Mz_ref ScaGain into the SCA warm start (tva_setup_sca); 1/V denormalised
+//     6       b Ts = BTsCoef / V; 1/V held
+//   wheel steps (wheel i's step s written at edge 2 + NP + NW i + s)
+//     0       dfz = Fz InvFz0 - 1
+//     1, 2    arg = pkx3 dfz;  lin = pkx1 + pkx2 dfz
+//     3 .. 8  exp_small(arg): z = arg log2 e, t, t^2, t/6, t^3/6 + polynomial, ROM x poly
+//     9       coef = c1 + c2 (kappa + 1);  exp(arg) = 2^f << m (shift, round, clamp)
+//     10      h = lin exp(arg)
+//     11      Ck = Fz h -> ck_o;  h normalised for 1/h
+//     12 .. 15  1/h: two Newton steps
+//     16      coef Ck (exact);  1/h denormalised
+//     17      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
+//     18      gain = +-(d/2) Ck -> gain_o
+//     19      y = coef Ck / V
+//     20      exp_neg: -z = -y log2 e;  y normalised for 1/y
+//     21 .. 29  1/y's Newton steps (21, 23, 25, 27) interleaved with exp_neg's t (22), t^2
+//             (24), t/6 (26), t^3/6 + polynomial (28), ROM x poly (29)
+//     30      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp);  1/y denormalised
+//     31      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+//     32, 33  series y^2 / 6, y^3 / 24 (exact)
+//     34      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
+//     35      Gamma = b Ts g -> gamma_o (G_0)
+//     35 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
+//     35 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
+//     35 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
+//     36 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
+//                   Wheels-1 rounds it -> mzx_o;  NW = 35 + 4H
+// A unit's intermediate values stay in its registers until its next use (the three
+// denormalisers of tva_fx_recip_denorm read the shared y, q registers and are read two clocks
+// after the last Newton step, before the next normalisation).
 `default_nettype none
 
 // Port widths are parameters with the package's values as defaults (do not override them):
@@ -154,50 +170,95 @@ module tva_setup #(
   localparam logic [TotalW-1:0] TtMax = tva_cfg_pkg::TtMaxRaw;
   localparam logic [SpeedW-1:0] VMin = tva_cfg_pkg::VMinRaw;
 
-  // ---------------------------------------------------------------- schedule
-  localparam int ExpLat = tva_cfg_pkg::ExpLatency;
-  localparam int RecLat = tva_cfg_pkg::RecipLatency;
-  localparam int GLat = (ExpLat > RecLat) ? ExpLat : RecLat;  // exp(-y) and 1/y side by side
-  localparam int StDfz = 1;
-  localparam int StArg = StDfz + 1;
-  localparam int StE = StArg + ExpLat;
-  localparam int StH = StE + 1;
-  localparam int StCk = StH + 1;
-  localparam int StP = StCk + 1;
-  localparam int StY = StP + 1;
-  localparam int StPhiO = StY + ExpLat + 1;
-  // Wheel i enters stage s S clocks after wheel i - 1 (S = SetupWheelSpacing): a unit used by
-  // stages whose numbers differ modulo S serves all of them (the X, MzX, G and M chains below
-  // each run on one multiplier), and one reciprocal core takes 1/V (issued once, cyc_q = 1), 1/h
-  // (cyc_q = StH + 1 + S i) and 1/y (StY + 1 + S i) as StY - StH is not a multiple of S.
-  localparam int S = tva_cfg_pkg::SetupWheelSpacing;
-  localparam int StKl = StH + RecLat + 1;
-  localparam int StSer = StY + GLat;
-  localparam int StG = StSer + 1;
-  localparam int StGamma = StG + 1;
-  localparam int StM0 = StGamma + 1;          // M_m at StM0 + m; G_k at StGamma + k
-  localparam int StX0 = StPhiO;               // X_j at StX0 + j; MzX_j's sum at StX0 + 1 + j
-  localparam int StLast = StM0 + Horizon - 1;  // M_{H-1}, the last output
-  // Last edge: wheel Wheels-1 leaves StLast. Equals tva_cfg_pkg::SetupCycles (the bench checks
-  // done_o against it; hls/alloc/cycle_model.hpp derives it the same way).
-  localparam int LastEdge = StLast + 1 + S * (Wheels - 1);
-  localparam int CntW = $clog2(LastEdge + 1);
+  localparam int ZF = tva_cfg_pkg::ExpZF;
+  localparam int NrW = tva_cfg_pkg::RecipNrW;
+  localparam int NrF = tva_cfg_pkg::RecipNrF;
+  localparam int CoW = tva_cfg_pkg::RecipCorrW;
+  localparam int CoF = tva_cfg_pkg::RecipCorrF;
+  localparam int SdW = tva_cfg_pkg::RecipSeedW;
+  localparam int SdF = tva_cfg_pkg::RecipSeedF;
+  localparam int RomBits = tva_cfg_pkg::FxRomBits;
+  localparam int E2W = tva_cfg_pkg::Exp2RomW;
+  localparam int E2F = tva_cfg_pkg::Exp2RomF;
+  localparam int TW = tva_cfg_pkg::Exp2TW;
+  localparam int TF = tva_cfg_pkg::Exp2TF;
+  localparam int T2W = tva_cfg_pkg::Exp2T2W;
+  localparam int T2F = tva_cfg_pkg::Exp2T2F;
+  localparam int T3W = tva_cfg_pkg::Exp2T3W;
+  localparam int T3F = tva_cfg_pkg::Exp2T3F;
+  localparam int PolyW = tva_cfg_pkg::Exp2PolyW;
+  localparam int PolyF = tva_cfg_pkg::Exp2PolyF;
+  localparam int LeW = tva_cfg_pkg::Log2eW;
+  localparam int LeF = tva_cfg_pkg::Log2eF;
+  localparam logic [tva_cfg_pkg::Log2eW-1:0] Log2e = tva_cfg_pkg::Log2eRaw;
+  localparam logic [tva_cfg_pkg::Ln2W-1:0] Ln2 = tva_cfg_pkg::Ln2Raw;
+  localparam logic [tva_cfg_pkg::SixthW-1:0] Sixth = tva_cfg_pkg::SixthRaw;
+  localparam logic [tva_cfg_pkg::ScaGainW-1:0] ScaGain = tva_cfg_pkg::ScaGainRaw;
+
+  // ---------------------------------------------------------------- schedule (step tables)
+  // Prologue steps (once per request; step p runs while pon_q[p], its results are written at
+  // edge 2 + p). The names are those of hls/alloc/cycle_model.hpp kSetupPrologueSteps.
+  localparam int PNv  = 0;  // V = max(v, v_min) normalised, seed of 1/V;  Mz_ref InvScale
+  localparam int PMy1 = 1;  // 1/V Newton 1: m y
+  localparam int PNy1 = 2;  //               y (2 - m y)
+  localparam int PMy2 = 3;  // 1/V Newton 2: m y
+  localparam int PNy2 = 4;  //               y (2 - m y)
+  localparam int PDd  = 5;  // Mz_ref ScaGain (SCA D); 1/V on its denormaliser
+  localparam int PBts = 6;  // b Ts = BTsCoef / V;  1/V held
+  localparam int NP   = 7;
+  // Wheel steps (wheel i runs step s while on_q[s] and wh_q = i, i = 0..Wheels-1 in turn; the
+  // names are those of kSetupWheelBodySteps, then the response form, 4 Horizon steps).
+  localparam int SDfz  = 0;   // dfz = Fz InvFz0 - 1
+  localparam int SArg  = 1;   // arg = pkx3 dfz
+  localparam int SLin  = 2;   // lin = pkx1 + pkx2 dfz
+  localparam int SZs   = 3;   // exp_small: z = arg log2 e -> f, m
+  localparam int STs   = 4;   //   t = (f - k/64) ln 2
+  localparam int ST2s  = 5;   //   t^2
+  localparam int STss  = 6;   //   t / 6 (exact)
+  localparam int ST3s  = 7;   //   t^3 / 6, polynomial
+  localparam int SE2s  = 8;   //   2^(k/64) polynomial
+  localparam int SCoef = 9;   // coef = c1 + c2 (kappa + 1);  exp(arg) = 2^f << m (shift, no product)
+  localparam int SH    = 10;  // h = lin exp(arg)
+  localparam int SCk   = 11;  // Ck = Fz h -> ck_o;  h normalised, seed of 1/h
+  localparam int SMyh1 = 12;  // 1/h Newton 1: m y
+  localparam int SNyh1 = 13;  //               y (2 - m y)
+  localparam int SMyh2 = 14;  // 1/h Newton 2: m y
+  localparam int SNyh2 = 15;  //               y (2 - m y)
+  localparam int SP    = 16;  // coef Ck (exact);  1/h on its denormaliser
+  localparam int SKl   = 17;  // klim = min(kappa_max, mu / h) -> klim_o
+  localparam int SGn   = 18;  // gain = +-(d/2) Ck -> gain_o
+  localparam int SY    = 19;  // y = coef Ck / V
+  localparam int SZn   = 20;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
+  localparam int SMyy1 = 21;  // 1/y Newton 1: m y
+  localparam int STn   = 22;  // exp_neg t
+  localparam int SNyy1 = 23;  // 1/y Newton 1: y (2 - m y)
+  localparam int ST2n  = 24;  // exp_neg t^2
+  localparam int SMyy2 = 25;  // 1/y Newton 2: m y
+  localparam int STsn  = 26;  // exp_neg t / 6
+  localparam int SNyy2 = 27;  // 1/y Newton 2: y (2 - m y)
+  localparam int ST3n  = 28;  // exp_neg t^3 / 6, polynomial
+  localparam int SE2n  = 29;  // exp_neg 2^(k/64) polynomial
+  localparam int SY2   = 30;  // series y^2;  exp(-y) = 2^f >> s (shift);  1/y on its denormaliser
+  localparam int SY3   = 31;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+  localparam int ST2   = 32;  // series y^2 / 6 (exact)
+  localparam int ST3   = 33;  // series y^3 / 24 (exact)
+  localparam int SG    = 34;  // g = series or (1 - exp(-y)) / y
+  localparam int SGam  = 35;  // Gamma = b Ts g -> gamma_o (G_0)
+  //   SGam + 1 + 2m      M_m = g G_m -> mc_o (m = 0..H-1)
+  //   SGam + 2k          G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
+  //   SX0 + 2j           X_{j+1} = Phi X_j -> xs_o (j = 0..H-1, X_0 = x0)
+  //   SX0 + 2j + 1       g X_{j+1} into MzX_{j+1}'s exact sum (wheel 0 starts it, wheel
+  //                      Wheels-1 rounds it -> mzx_o)
+  localparam int SX0   = SGam + 2 * Horizon;
+  localparam int NW    = SX0 + 2 * Horizon;
+  // done_o after the edge that ends wheel Wheels-1's last step (hls/alloc/cycle_model.hpp
+  // setup_cycles() counts the same steps).
+  localparam int LastEdge = 1 + NP + Wheels * NW;
   localparam int WIdxW = $clog2(Wheels);
 
-  if (LastEdge != tva_cfg_pkg::SetupCycles) begin : g_check_schedule
-    $error("tva_setup: schedule differs from tva_cfg_pkg::SetupCycles (hls/alloc/cycle_model.hpp)");
-  end
-  if (tva_cfg_pkg::MulLatency != 1 || 2 + RecLat > StY || (StY - StH) % S == 0) begin : g_check_latency
-    $error("tva_setup: written for one-register products, 1/V held before wheel 0's y and 1/h, 1/y in distinct slots");
-  end
-  if (S < Horizon || (S & (S - 1)) != 0) begin : g_check_spacing
-    $error("tva_setup: the wheel spacing must be a power of two of at least Horizon (one multiplier per chain)");
-  end
-  if ((StY - StArg) % S == 0) begin : g_check_exp_core
-    $error("tva_setup: exp_small's and exp_neg's uses of the shared 2^f core overlap");
-  end
-  if (StX0 + 1 + Horizon > StLast || StKl > StLast) begin : g_check_last
-    $error("tva_setup: written for M_{H-1} as the last output (done_o is timed on it)");
+  if (NP != tva_cfg_pkg::SetupPrologueSteps || NW != tva_cfg_pkg::SetupWheelSteps
+      || LastEdge != tva_cfg_pkg::SetupCycles) begin : g_check_schedule
+    $error("tva_setup: step tables differ from hls/alloc/cycle_model.hpp (tva_cfg_pkg::SetupCycles)");
   end
   if (GmW != GammaW || GmF != tva_cfg_pkg::GammaF || tva_cfg_pkg::GmS != tva_cfg_pkg::GammaS
       || MzXSumF != GainF + XAccF) begin : g_check_types
@@ -205,56 +266,30 @@ module tva_setup #(
   end
 
   // ---------------------------------------------------------------- control
-  // cyc_q = number of the last edge of the running set-up (1 = request register), 0 when idle.
-  logic [CntW-1:0] cyc_d, cyc_q;
-  logic            done_d, done_q;
-  logic            load;
-
-  always_comb begin
-    cyc_d = cyc_q;
-    done_d = 1'b0;
-    load = 1'b0;
-    if (cyc_q == '0) begin
-      if (start_i) begin
-        load = 1'b1;
-        cyc_d = CntW'(1);
-      end
-    end else if (cyc_q == CntW'(LastEdge - 1)) begin
-      cyc_d = '0;
-      done_d = 1'b1;
-    end else begin
-      cyc_d = cyc_q + CntW'(1);
-    end
-  end
+  // pon_q / on_q: one-hot step registers of the prologue and of the wheel steps; wh_q the wheel.
+  logic [NP-1:0]    pon_q;
+  logic [NW-1:0]    on_q;
+  logic [WIdxW-1:0] wh_q;
+  logic             busy, load, last, done_q;
+  assign busy = (|pon_q) || (|on_q);
+  assign load = start_i && !busy;
+  assign last = on_q[NW-1] && wh_q == WIdxW'(Wheels - 1);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      cyc_q <= '0;
+      pon_q <= '0;
+      on_q <= '0;
+      wh_q <= '0;
       done_q <= 1'b0;
     end else begin
-      cyc_q <= cyc_d;
-      done_q <= done_d;
+      done_q <= last;
+      pon_q <= {pon_q[NP-2:0], load};
+      on_q <= {on_q[NW-2:0], pon_q[NP-1] || (on_q[NW-1] && !last)};
+      if (load) wh_q <= '0;
+      else if (on_q[NW-1]) wh_q <= wh_q + WIdxW'(1);
     end
   end
   assign done_o = done_q;
-
-  // Wheel handled by the logic in front of stage s: the one written at edge cyc_q + 1 = 1 + s + S i
-  // (S a power of two).
-  function automatic logic [WIdxW-1:0] wheel_at(input logic [CntW-1:0] cyc, input logic [CntW-1:0] stage);
-    wheel_at = WIdxW'((cyc - stage) >> $clog2(S));
-  endfunction
-  // Stage s holds a wheel in front of its register (the coming edge writes wheel wheel_at()).
-  function automatic logic active(input logic [CntW-1:0] cyc, input int stage);
-    int d;
-    d = 0;
-    d[CntW-1:0] = cyc;
-    d = d - stage;
-    active = d >= 0 && d % S == 0 && d / S < Wheels;
-  endfunction
-  // Stage s writes wheel w at the coming edge.
-  function automatic logic writes(input logic [CntW-1:0] cyc, input int stage, input int w);
-    writes = cyc == CntW'(stage + S * w);
-  endfunction
 
   // ---------------------------------------------------------------- request register
   logic [Wheels*KappaW-1:0]  req_kappa_q;
@@ -277,50 +312,45 @@ module tva_setup #(
     end
   end
 
+  // request fields of the running wheel
+  logic [FzW-1:0]    fz_w;
+  logic [KappaW-1:0] kappa_w;
+  logic              fz_zero;
+  assign fz_w = req_fz_q[wh_q*FzW +: FzW];
+  assign kappa_w = req_kappa_q[wh_q*KappaW +: KappaW];
+  assign fz_zero = fz_w == '0;
+
+  // ---------------------------------------------------------------- the product engine
+  // One exact signed product ea x eb per clock (EaW x EbW bits, two's complement): ea's low limb
+  // (unsigned) and high limb (signed) each times eb on LimbW x LimbW multipliers in limbs
+  // (tva_mul_limbs: ceil(EbW / LimbW) each). A step drives ea / eb with its operands (an unsigned
+  // one zero-extended, a signed one sign-extended) and takes the low AW + BW bits of ep as its
+  // exact product (the ac_fixed product: AW + BW bits, the fraction bits added), which its own
+  // narrowing (tva_fx_quant or the unit's rounding) turns into its register's type.
+  localparam int LimbW = 18;                  // one Stratix III 18x18 multiplier operand
+  localparam int EaW = 2 * LimbW;             // widest A operand: 33 (Newton y, unsigned)
+  localparam int EbW = 3 * LimbW;             // widest B operand: 53 (coef Ck, unsigned)
+  localparam int EpW = EaW + EbW;
+  logic [EaW-1:0] ea;
+  logic [EbW-1:0] eb;
+  logic [LimbW+EbW-1:0] ep_lo, ep_hi;
+  logic [EpW-1:0] ep;
+  tva_mul_limbs #(.AW(LimbW), .AS(1'b0), .BW(EbW), .BS(1'b1), .LimbW(LimbW)) u_mul_lo (
+    .a_i(ea[LimbW-1:0]), .b_i(eb), .y_o(ep_lo));
+  tva_mul_limbs #(.AW(EaW - LimbW), .AS(1'b1), .BW(EbW), .BS(1'b1), .LimbW(LimbW)) u_mul_hi (
+    .a_i(ea[EaW-1:LimbW]), .b_i(eb), .y_o(ep_hi));
+  assign ep = EpW'(signed'(ep_lo)) + (EpW'(signed'(ep_hi)) <<< LimbW);
+  logic unused_ep;
+  assign unused_ep = ^ep;  // each step reads its own low bits
+
   // ---------------------------------------------------------------- once per request
-  // ---- the reciprocal core shared by 1/V, 1/y and 1/h (tva_fx_recip_core: each input
-  // left-aligned in the widest format gives that format's q and mantissa reciprocal; one
-  // denormalisation per format). Issue slots (the input sampled at the edge after cyc_q): 1/V
-  // at cyc_q = 1, 1/h at StH + 1 + S i, 1/y at StY + 1 + S i; each result is on its
-  // denormaliser's output RecLat edges after its sampling edge, as from a unit of its own.
-  localparam int RecCoreW = (SpeedW > HW) ? ((SpeedW > YW) ? SpeedW : YW) : ((HW > YW) ? HW : YW);
-  localparam int RecQzW = $clog2(RecCoreW) + 1;
-  localparam int RecNrW = tva_cfg_pkg::RecipNrW;
-  logic [RecCoreW-1:0] rec_x;
-  logic [RecNrW-1:0]   rec_y;
-  logic [RecQzW-1:0]   rec_qz;
-  logic [SpeedW-1:0]   v_c;
-  tva_fx_recip_core #(.InW(RecCoreW)) u_recip_core (.clk_i(clk_i), .x_i(rec_x), .y_o(rec_y), .qz_o(rec_qz));
-
-  // V = max(v, v_min); 1/V held from edge 2 + RecLat on (its result is on the denormaliser
-  // during cyc_q = 1 + RecLat).
-  logic [InvSpeedW-1:0] inv_v_w, inv_v;
-  assign v_c = (req_v_q < VMin) ? VMin : req_v_q;
-  tva_fx_recip_denorm #(.InW(SpeedW), .InF(tva_cfg_pkg::SpeedF), .OutW(InvSpeedW), .OutF(InvSpeedF), .CoreQzW(RecQzW))
-    u_recip_v (.clk_i(clk_i), .y_i(rec_y), .qz_i(rec_qz), .y_o(inv_v_w));
-  always_ff @(posedge clk_i) begin
-    if (cyc_q == CntW'(1 + RecLat)) inv_v <= inv_v_w;
-  end
-
-  // b Ts = BTsCoef / V (product rule: F = BTsCoefF + InvSpeedF), free-running from the unit.
-  localparam int BtsPW = tva_cfg_pkg::BTsCoefW + InvSpeedW;
-  localparam int BtsPF = tva_cfg_pkg::BTsCoefF + InvSpeedF;
-  logic [BtsPW-1:0] bts_p;
-  logic [BTsW-1:0]  bts_d, bts_q;
-  tva_fx_mul #(.AW(tva_cfg_pkg::BTsCoefW), .AS(0), .BW(InvSpeedW), .BS(0)) u_bts_mul (
-    .a_i(BTsCoef), .b_i(inv_v), .p_o(bts_p));
-  tva_fx_quant #(.InW(BtsPW), .InF(BtsPF), .InS(1'b0), .OutW(BTsW), .OutF(tva_cfg_pkg::BTsF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_bts_q (.a_i(bts_p), .y_o(bts_d));
-  always_ff @(posedge clk_i) bts_q <= bts_d;
-
-  // Tt clamp and status, t_prev clamp, x0 (= kappa), Mz_ref in kNm: written at edge 2.
-  logic [TotalW-1:0]                 ttc_d;
-  logic [StatusW-1:0]   status_d;
-  logic [Wheels*TorqueW-1:0]         tprev_d;
+  // Tt clamp and status, t_prev clamp, x0 (= kappa), Mz_ref in kNm: written at edge 2 (PNv).
+  logic [TotalW-1:0]         ttc_d;
+  logic [StatusW-1:0]        status_d;
+  logic [Wheels*TorqueW-1:0] tprev_d;
   localparam int MzPW = MzRefW + tva_cfg_pkg::InvScaleW;
   localparam int MzPF = tva_cfg_pkg::MzRefF + tva_cfg_pkg::InvScaleF;
-  logic [MzPW-1:0]                   mzr_p;
-  logic [MzW-1:0]       mzr_d;
+  logic [MzW-1:0] mzr_d;
 
   always_comb begin
     ttc_d = req_tt_q;
@@ -342,465 +372,533 @@ module tva_setup #(
       : ((tp < -signed'(TeMax)) ? TorqueW'(-signed'(TeMax)) : TorqueW'(tp));
   end
 
-  tva_fx_mul #(.AW(MzRefW), .AS(1), .BW(tva_cfg_pkg::InvScaleW), .BS(0)) u_mzr_mul (
-    .a_i(req_mzref_q), .b_i(InvScale), .p_o(mzr_p));
   tva_fx_quant #(.InW(MzPW), .InF(MzPF), .InS(1'b1), .OutW(MzW), .OutF(tva_cfg_pkg::MzF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_mzr_q (.a_i(mzr_p), .y_o(mzr_d));
+    u_mzr_q (.a_i(ep[MzPW-1:0]), .y_o(mzr_d));
 
   always_ff @(posedge clk_i) begin
-    if (writes(cyc_q, 1, 0)) begin
+    if (pon_q[PNv]) begin
       ttc_o <= ttc_d;
       status_o <= status_d;
       tprev_o <= tprev_d;
       x0_o <= req_kappa_q;
       mzr_o <= mzr_d;
     end
-    if (done_d) inv_v_o <= inv_v;
   end
 
-  // SCA warm start from the clamped Tt (combinational ttc_d: valid while the request is held).
-  tva_setup_sca u_sca (.clk_i(clk_i), .ttc_i(ttc_d), .mzref_i(req_mzref_q), .sca_o(sca_o));
+  // SCA warm start: D = Mz_ref ScaGain from the engine at PDd, Tt_c (ttc_d, held with the request)
+  tva_setup_sca u_sca (.clk_i(clk_i), .load_i(pon_q[PDd]), .ttc_i(ttc_d),
+                       .dd_p_i(ep[MzRefW+tva_cfg_pkg::ScaGainW-1:0]), .sca_o(sca_o));
 
-  // ---------------------------------------------------------------- wheel pipeline
-  // Two multipliers shared by stages whose wheels never meet (their numbers differ modulo S, or
-  // by at least S Wheels): sh_a x sh_b (unsigned, 18 x 28 bits) for dfz = Fz InvFz0,
-  // Ck = Fz h, kl = mu (1/h) and gain = (d/2) Ck; wd_a x wd_b (unsigned 24 x 28) for h = lin
-  // exp and coef Ck. Each user takes the low bits of the product (exact: its operands are the
-  // shared ones zero-extended). The operand multiplexers follow the stages (end of the file).
-  // widths: the widest of the users' operands
-  localparam int ShA1 = (FzW > MuW) ? FzW : MuW;
-  localparam int ShAW = (ShA1 > tva_cfg_pkg::HalfTrackW) ? ShA1 : tva_cfg_pkg::HalfTrackW;
-  localparam int ShB1 = (tva_cfg_pkg::InvFz0W > HW) ? tva_cfg_pkg::InvFz0W : HW;
-  localparam int ShB2 = (InvHW > CkW) ? InvHW : CkW;
-  localparam int ShBW = (ShB1 > ShB2) ? ShB1 : ShB2;
-  localparam int WdAW = (LinW > CoefW) ? LinW : CoefW;
-  localparam int WdBW = (ExpSmallW > CkW) ? ExpSmallW : CkW;
-  logic [ShAW-1:0] sh_a;
-  logic [ShBW-1:0] sh_b;
-  logic [ShAW+ShBW-1:0] sh_p;
-  logic [WdAW-1:0] wd_a;
-  logic [WdBW-1:0] wd_b;
-  logic [WdAW+WdBW-1:0] wd_p;
-  tva_fx_mul #(.AW(ShAW), .AS(0), .BW(ShBW), .BS(0)) u_sh_mul (.a_i(sh_a), .b_i(sh_b), .p_o(sh_p));
-  tva_fx_mul #(.AW(WdAW), .AS(0), .BW(WdBW), .BS(0)) u_wd_mul (.a_i(wd_a), .b_i(wd_b), .p_o(wd_p));
-  // Request fields of the wheel in front of a stage.
-  logic [WIdxW-1:0]  w_dfz, w_ck;
-  logic [FzW-1:0]    fz_dfz, fz_ck;
-  logic [KappaW-1:0] kappa_ck;
-  assign w_dfz = wheel_at(cyc_q, CntW'(StDfz));
-  assign w_ck = wheel_at(cyc_q, CntW'(StCk));
-  assign fz_dfz = req_fz_q[w_dfz*FzW +: FzW];
-  assign fz_ck = req_fz_q[w_ck*FzW +: FzW];
-  assign kappa_ck = req_kappa_q[w_ck*KappaW +: KappaW];
+  // ---------------------------------------------------------------- reciprocal (1/V, 1/h, 1/y)
+  // fxm::recip on the engine: an input left-aligned in RecCoreW bits (the widest of V, h, y)
+  // gives that format's q and mantissa reciprocal (as tva_fx_recip_core); the normalising step
+  // writes m, {x == 0, q} and the seed y0; each Newton step is two engine steps (m y into
+  // RecipCorr, AC_RND / AC_SAT, corr = 2 - m y clamped at 0; y corr into RecipNr, AC_RND /
+  // AC_SAT); one denormaliser per format (tva_fx_recip_denorm, registered) reads y and q.
+  localparam int RecCoreW = (SpeedW > HW) ? ((SpeedW > YW) ? SpeedW : YW) : ((HW > YW) ? HW : YW);
+  localparam int RecQW = $clog2(RecCoreW);
+  localparam int RecQzW = RecQW + 1;
+  localparam int PmW = RecCoreW + NrW;              // m y, exact, (RecCoreW-1) + NrF frac bits
+  localparam int DMy = (RecCoreW - 1) + NrF - CoF;  // bits AC_RND drops into RecipCorr
+  localparam int PmRW = PmW - DMy + 1;
+  localparam int PyW = NrW + CoW;                   // y corr, exact, NrF + CoF frac bits
+  localparam int PyRW = PyW - CoF + 1;
+  localparam logic [CoW-1:0] Two = CoW'(1) << (CoF + 1);
+  if (DMy < 1 || NrF < SdF || NrW - NrF < SdW - SdF || tva_cfg_pkg::RecipNewtonSteps != 2) begin : g_check_recip
+    $error("tva_setup: reciprocal word lengths or Newton steps outside what the step table is written for");
+  end
+  logic                 rec_norm, rec_my, rec_ny;
+  logic [RecCoreW-1:0]  rec_x, rm_d, rm_q;
+  logic [RecQW-1:0]     rq_d;
+  logic [RecQzW-1:0]    rqz_q;
+  logic [SdW-1:0]       seed;
+  logic [NrW-1:0]       ry_q;
+  logic [CoW-1:0]       corr_q;
+  logic [SpeedW-1:0]    v_c;
+  logic [HW-1:0]        h_q;
+  logic [YW-1:0]        y_q;
+  assign v_c = (req_v_q < VMin) ? VMin : req_v_q;
+  assign rec_norm = pon_q[PNv] || on_q[SCk] || on_q[SZn];
+  assign rec_my = pon_q[PMy1] || pon_q[PMy2] || on_q[SMyh1] || on_q[SMyh2] || on_q[SMyy1] || on_q[SMyy2];
+  assign rec_ny = pon_q[PNy1] || pon_q[PNy2] || on_q[SNyh1] || on_q[SNyh2] || on_q[SNyy1] || on_q[SNyy2];
+  always_comb begin
+    rec_x = {y_q, {(RecCoreW - YW){1'b0}}};
+    if (pon_q[PNv]) rec_x = {v_c, {(RecCoreW - SpeedW){1'b0}}};
+    else if (on_q[SCk]) rec_x = {h_q, {(RecCoreW - HW){1'b0}}};
+    rq_d = '0;
+    for (int k = 0; k < RecCoreW; k++) begin
+      if (rec_x[k]) rq_d = RecQW'(RecCoreW - 1 - k);  // the highest set bit wins
+    end
+    rm_d = rec_x << rq_d;
+  end
+  tva_fx_recip_seed_rom u_seed_rom (.addr_i(rm_d[RecCoreW-2 -: RomBits]), .data_o(seed));
+  // Newton narrowings of the engine's product
+  logic [PmW-1:0]  pm;
+  logic [PmRW-1:0] pm_r;
+  logic [CoW-1:0]  my;
+  logic [PyW-1:0]  py;
+  logic [PyRW-1:0] py_r;
+  assign pm = ep[PmW-1:0];
+  assign pm_r = PmRW'(({1'b0, pm} + ((PmW + 1)'(1) << (DMy - 1))) >> DMy);
+  assign my = (pm_r > PmRW'({CoW{1'b1}})) ? '1 : CoW'(pm_r);
+  assign py = ep[PyW-1:0];
+  assign py_r = PyRW'(({1'b0, py} + ((PyW + 1)'(1) << (CoF - 1))) >> CoF);
+  always_ff @(posedge clk_i) begin
+    if (rec_norm) begin
+      rm_q <= rm_d;
+      rqz_q <= {rec_x == '0, rq_d};
+      ry_q <= NrW'(seed) << (NrF - SdF);  // RecipSeed -> RecipNr: exact
+    end
+    if (rec_my) corr_q <= (my > Two) ? '0 : Two - my;
+    if (rec_ny) ry_q <= (py_r > PyRW'({NrW{1'b1}})) ? '1 : NrW'(py_r);
+  end
+  // denormalisers: each output follows y and q one clock later (valid from two clocks after the
+  // last Newton step until the next normalising step of the shared registers)
+  logic [InvSpeedW-1:0] inv_v_w, inv_v;
+  logic [InvHW-1:0]     inv_h;
+  logic [InvYW-1:0]     inv_y;
+  tva_fx_recip_denorm #(.InW(SpeedW), .InF(tva_cfg_pkg::SpeedF), .OutW(InvSpeedW), .OutF(InvSpeedF), .CoreQzW(RecQzW))
+    u_recip_v (.clk_i(clk_i), .y_i(ry_q), .qz_i(rqz_q), .y_o(inv_v_w));
+  tva_fx_recip_denorm #(.InW(HW), .InF(HF), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF), .CoreQzW(RecQzW))
+    u_recip_h (.clk_i(clk_i), .y_i(ry_q), .qz_i(rqz_q), .y_o(inv_h));
+  tva_fx_recip_denorm #(.InW(YW), .InF(YF), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF), .CoreQzW(RecQzW))
+    u_recip_y (.clk_i(clk_i), .y_i(ry_q), .qz_i(rqz_q), .y_o(inv_y));
 
-  // ---- StDfz: dfz = Fz InvFz0 - 1 (product F = FzF + InvFz0F; minus one: two more bits, exact)
+  // b Ts = BTsCoef / V and 1/V held (PBts)
+  localparam int BtsPW = tva_cfg_pkg::BTsCoefW + InvSpeedW;
+  localparam int BtsPF = tva_cfg_pkg::BTsCoefF + InvSpeedF;
+  logic [BTsW-1:0] bts_d, bts_q;
+  tva_fx_quant #(.InW(BtsPW), .InF(BtsPF), .InS(1'b0), .OutW(BTsW), .OutF(tva_cfg_pkg::BTsF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_bts_q (.a_i(ep[BtsPW-1:0]), .y_o(bts_d));
+  always_ff @(posedge clk_i) begin
+    if (pon_q[PBts]) begin
+      inv_v <= inv_v_w;
+      bts_q <= bts_d;
+    end
+    if (last) inv_v_o <= inv_v;
+  end
+
+  // ---------------------------------------------------------------- exp_small and exp_neg
+  // fxm::exp_small / exp_neg on the engine: the first step narrows z = x log2 e (exp_small, AC_RND
+  // AC_SAT into ExpSmallZI + ExpZF signed bits: f and m) or -z = -(y log2 e) (exp_neg: f and
+  // the right shift s = -m, zero when s > PhiWideF + 1); exp2_frac's four products follow (t,
+  // t^2, t/6, t^3/6 with the polynomial, ROM x polynomial; each the C++ type's AC_RND + wrap),
+  // then a step without product shifts, rounds and clamps 2^f into the unit's Out.
+  // exp_small's first step: as tva_fx_exp_small stage 1
+  localparam int ZIs  = tva_cfg_pkg::ExpSmallZI;
+  localparam int ZWs  = ZIs + ZF;
+  localparam int PWs  = ExpArgW + LeW + 1;
+  localparam int DZs  = tva_cfg_pkg::ExpArgF + LeF - ZF;
+  // exp_neg's first step: as tva_fx_exp_neg stage 1 (input YT)
+  localparam int ZIn  = ((YW - YF) > 0 ? (YW - YF) : 0) + tva_cfg_pkg::ExpNegZGuard;
+  localparam int ZWn  = ZIn + ZF;
+  localparam int PWn  = YW + LeW;
+  localparam int DZn  = YF + LeF - ZF;
+  // exp2_frac
+  localparam int LoW  = ZF - RomBits;
+  localparam int PtW  = LoW + tva_cfg_pkg::Ln2W;
+  localparam int DT   = ZF + tva_cfg_pkg::Ln2F - TF;
+  localparam int Pt2W = 2 * TW;
+  localparam int DT2  = 2 * TF - T2F;
+  localparam int TsW  = TW + tva_cfg_pkg::SixthW;
+  localparam int Pt3W = T2W + TsW;
+  localparam int DT3  = T2F + TF + tva_cfg_pkg::SixthF - T3F;
+  localparam int PSumF = (TF > T2F) ? ((TF > T3F) ? TF : T3F) : ((T2F > T3F) ? T2F : T3F);
+  localparam int PSumW = PSumF + 2;
+  localparam int DPoly = PSumF - PolyF;
+  localparam int PrW  = E2W + PolyW;
+  localparam int DPr  = E2F + PolyF - tva_cfg_pkg::Exp2ProdF;
+  // shift words of the C++ (WideT)
+  localparam int WFs  = E2F + tva_cfg_pkg::ExpWideGuard;
+  localparam int WWs  = tva_cfg_pkg::ExpSmallWideI + WFs;
+  localparam int DOs  = WFs - tva_cfg_pkg::ExpSmallF;
+  localparam int RWs  = WWs - DOs + 1;
+  localparam int WFn  = E2F + PhiWideF + tva_cfg_pkg::ExpWideGuard;
+  localparam int WWn  = tva_cfg_pkg::ExpNegWideI + WFn;
+  localparam int DOn  = WFn - PhiWideF;
+  localparam int RWn  = WWn - DOn + 1;
+  if (tva_cfg_pkg::Exp2ProdW != E2W || tva_cfg_pkg::Exp2ProdF != E2F || DZs < 1 || DZn < 1 || PWs < ZWs
+      || PWn < ZWn || DT < 1 || DT2 < 1 || DT3 < 1 || DPoly < 1 || DPr < 1 || DOs < 1 || DOn < 1
+      || ExpArgW - tva_cfg_pkg::ExpArgF > 1) begin : g_check_exp
+    $error("tva_setup: exp word lengths outside the range the step table is written for");
+  end
+
+  logic [ZF-1:0]  ef_q;        // f of the running exp
+  logic [ZIs-1:0] esm_q;       // exp_small: m
+  logic [ZIn-1:0] ens_q;       // exp_neg: s
+  logic           enz_q;       // exp_neg: s > PhiWideF + 1 (result 0)
+  logic [TW-1:0]  et_q;
+  logic [T2W-1:0] et2_q;
+  logic [TsW-1:0] ets_q;
+  logic [PolyW-1:0] epoly_q;
+  logic [E2W-1:0] ee2_q;
+  logic [E2W-1:0] rom;
+  tva_fx_exp2_rom u_exp2_rom (.addr_i(ef_q[ZF-1 -: RomBits]), .data_o(rom));
+
+  // exp_small z
+  logic signed [PWs-1:0] zps, zrs;
+  logic [PWs-ZWs:0]      zrs_hi;
+  logic [ZWs-1:0]        zs;
+  assign zps = PWs'(signed'(ep[PWs-2:0]));
+  assign zrs = (zps + signed'(PWs'(1) << (DZs - 1))) >>> DZs;
+  assign zrs_hi = zrs[PWs-1:ZWs-1];
+  assign zs = (&zrs_hi || ~|zrs_hi) ? zrs[ZWs-1:0]
+            : (zrs[PWs-1] ? {1'b1, {(ZWs-1){1'b0}}} : {1'b0, {(ZWs-1){1'b1}}});
+  // exp_neg -z
+  logic signed [PWn:0] npn, nrn;
+  logic [PWn-ZWn+1:0]  nrn_hi;
+  logic [ZWn-1:0]      nzn;
+  logic [ZIn-1:0]      sn_d;
+  assign npn = -signed'({1'b0, ep[PWn-1:0]});
+  assign nrn = (npn + signed'((PWn + 1)'(1) << (DZn - 1))) >>> DZn;
+  assign nrn_hi = nrn[PWn:ZWn-1];
+  assign nzn = (&nrn_hi || ~|nrn_hi) ? nrn[ZWn-1:0]
+             : (nrn[PWn] ? {1'b1, {(ZWn-1){1'b0}}} : {1'b0, {(ZWn-1){1'b1}}});
+  assign sn_d = ZIn'(0) - nzn[ZWn-1:ZF];
+  // exp2_frac narrowings
+  logic [TW-1:0]    t_d;
+  logic [T2W-1:0]   t2_d;
+  logic [T3W-1:0]   t3_d;
+  logic [PSumW-1:0] psum;
+  logic [PolyW-1:0] poly_d;
+  logic [E2W-1:0]   e2_d;
+  assign t_d = TW'(({1'b0, ep[PtW-1:0]} + ((PtW + 1)'(1) << (DT - 1))) >> DT);
+  assign t2_d = T2W'(({1'b0, ep[Pt2W-1:0]} + ((Pt2W + 1)'(1) << (DT2 - 1))) >> DT2);
+  assign t3_d = T3W'(({1'b0, ep[Pt3W-1:0]} + ((Pt3W + 1)'(1) << (DT3 - 1))) >> DT3);
+  // 1 + t + (t2 >> 1) + t3s: ac_fixed '>>' keeps t2's type, so t2's LSB is dropped.
+  assign psum = (PSumW'(1) << PSumF) + (PSumW'(et_q) << (PSumF - TF))
+              + ((PSumW'(et2_q) >> 1) << (PSumF - T2F)) + (PSumW'(t3_d) << (PSumF - T3F));
+  assign poly_d = PolyW'(({1'b0, psum} + ((PSumW + 1)'(1) << (DPoly - 1))) >> DPoly);
+  assign e2_d = E2W'(({1'b0, ep[PrW-1:0]} + ((PrW + 1)'(1) << (DPr - 1))) >> DPr);
+  // shift, round, clamp (steps without product)
+  logic [WWs-1:0]       ws0, wss;
+  logic [ZIs-1:0]       msn;
+  logic [RWs-1:0]       rs;
+  logic [ExpSmallW-1:0] es_d, e_q;
+  assign ws0 = WWs'(ee2_q) << (WFs - E2F);
+  assign msn = ZIs'(0) - esm_q;
+  assign wss = esm_q[ZIs-1] ? (ws0 >> msn) : (ws0 << esm_q);
+  assign rs = RWs'(({1'b0, wss} + ((WWs + 1)'(1) << (DOs - 1))) >> DOs);
+  assign es_d = (rs > RWs'({ExpSmallW{1'b1}})) ? '1 : ExpSmallW'(rs);
+  logic [WWn-1:0]      wsn;
+  logic [RWn-1:0]      rn;
+  logic [PhiWideW-1:0] en_d, phiw_q;
+  assign wsn = (WWn'(ee2_q) << (WFn - E2F)) >> ens_q;
+  assign rn = RWn'(({1'b0, wsn} + ((WWn + 1)'(1) << (DOn - 1))) >> DOn);
+  assign en_d = enz_q ? '0 : ((rn > RWn'({PhiWideW{1'b1}})) ? '1 : PhiWideW'(rn));
+
+  logic exp_t, exp_t2, exp_ts, exp_t3, exp_e2;
+  assign exp_t = on_q[STs] || on_q[STn];
+  assign exp_t2 = on_q[ST2s] || on_q[ST2n];
+  assign exp_ts = on_q[STss] || on_q[STsn];
+  assign exp_t3 = on_q[ST3s] || on_q[ST3n];
+  assign exp_e2 = on_q[SE2s] || on_q[SE2n];
+  always_ff @(posedge clk_i) begin
+    if (on_q[SZs]) begin
+      ef_q <= zs[ZF-1:0];
+      esm_q <= zs[ZWs-1:ZF];
+    end
+    if (on_q[SZn]) begin
+      ef_q <= nzn[ZF-1:0];
+      ens_q <= sn_d;
+      enz_q <= 32'(sn_d) > PhiWideF + 1;
+    end
+    if (exp_t) et_q <= t_d;
+    if (exp_t2) et2_q <= t2_d;
+    if (exp_ts) ets_q <= ep[TsW-1:0];
+    if (exp_t3) epoly_q <= poly_d;
+    if (exp_e2) ee2_q <= e2_d;
+    if (on_q[SCoef]) e_q <= es_d;
+    if (on_q[SY2]) phiw_q <= en_d;
+  end
+
+  // ---------------------------------------------------------------- wheel steps' narrowings
+  // dfz = Fz InvFz0 - 1 (product F = FzF + InvFz0F; minus one: two more bits, exact)
   localparam int DfzPW = FzW + tva_cfg_pkg::InvFz0W;
   localparam int DfzPF = FzF + tva_cfg_pkg::InvFz0F;
   localparam int DfzSW = DfzPW + 2;
-  logic [DfzPW-1:0]        dfz_p;
   logic signed [DfzSW-1:0] dfz_s;
   logic [DfzW-1:0]         dfz_d, dfz_q;
-  assign dfz_p = sh_p[DfzPW-1:0];
-  assign dfz_s = signed'(DfzSW'(dfz_p)) - (DfzSW'(1) <<< DfzPF);
+  assign dfz_s = signed'(DfzSW'(ep[DfzPW-1:0])) - (DfzSW'(1) <<< DfzPF);
   tva_fx_quant #(.InW(DfzSW), .InF(DfzPF), .InS(1'b1), .OutW(DfzW), .OutF(DfzF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_dfz_q (
     .a_i(dfz_s), .y_o(dfz_d));
-  always_ff @(posedge clk_i) dfz_q <= dfz_d;
 
-  // ---- StArg: arg = pkx3 dfz; lin = pkx1 + pkx2 dfz (pkx1 aligned to the product's fraction bits)
+  // arg = pkx3 dfz; lin = pkx1 + pkx2 dfz (pkx1 aligned to the product's fraction bits)
   localparam int ArgPW = tva_cfg_pkg::Pkx3W + DfzW;
   localparam int ArgPF = tva_cfg_pkg::Pkx3F + DfzF;
   localparam int LinPW = tva_cfg_pkg::Pkx2W + DfzW;
   localparam int LinPF = tva_cfg_pkg::Pkx2F + DfzF;
   localparam int LinAl = LinPF - tva_cfg_pkg::Pkx1F;  // pkx1's left shift (>= 0)
   localparam int LinSW = ((LinPW > tva_cfg_pkg::Pkx1W + LinAl) ? LinPW : tva_cfg_pkg::Pkx1W + LinAl) + 1;
-  logic [ArgPW-1:0]        arg_p;
   logic [ExpArgW-1:0]      arg_d, arg_q;
-  logic [LinPW-1:0]        lin_p;
   logic signed [LinSW-1:0] lin_s;
   logic [LinW-1:0]         lin_d, lin_q;
-  tva_fx_mul #(.AW(tva_cfg_pkg::Pkx3W), .AS(1), .BW(DfzW), .BS(1)) u_arg_mul (
-    .a_i(Pkx3), .b_i(dfz_q), .p_o(arg_p));
   tva_fx_quant #(.InW(ArgPW), .InF(ArgPF), .InS(1'b1), .OutW(ExpArgW), .OutF(tva_cfg_pkg::ExpArgF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_arg_q (.a_i(arg_p), .y_o(arg_d));
-  tva_fx_mul #(.AW(tva_cfg_pkg::Pkx2W), .AS(1), .BW(DfzW), .BS(1)) u_lin_mul (
-    .a_i(Pkx2), .b_i(dfz_q), .p_o(lin_p));
-  assign lin_s = LinSW'(signed'(lin_p)) + (LinSW'(signed'(Pkx1)) <<< LinAl);
+    u_arg_q (.a_i(ep[ArgPW-1:0]), .y_o(arg_d));
+  assign lin_s = LinSW'(signed'(ep[LinPW-1:0])) + (LinSW'(signed'(Pkx1)) <<< LinAl);
   tva_fx_quant #(.InW(LinSW), .InF(LinPF), .InS(1'b1), .OutW(LinW), .OutF(LinF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_lin_q (
     .a_i(lin_s), .y_o(lin_d));
-  always_ff @(posedge clk_i) begin
-    arg_q <= arg_d;
-    lin_q <= lin_d;
-  end
 
-  // ---- StE: exp(arg) from the unit; lin delayed to meet it
-  logic [ExpSmallW-1:0] e_w;
-  logic [LinW-1:0]      lin_e;
-  // exp_small and exp_neg share one 2^f core (tva_fx_exp2_frac): wheel i's f of exp_small is in
-  // the unit's stage-1 register while cyc_q = StArg + 2 + S i, exp_neg's while cyc_q = StY + 2 +
-  // S i (StY - StArg is not a multiple of S: checked above).
-  localparam int CoreFW = tva_cfg_pkg::ExpZF;
-  localparam int CoreSideW = tva_cfg_pkg::ExpCoreSideW;
-  localparam int CoreE2W = tva_cfg_pkg::Exp2RomW;
-  logic [CoreFW-1:0]    core_f_small, core_f_neg, core_f;
-  logic [CoreSideW-1:0] core_side_small, core_side_neg, core_side_in, core_side_out;
-  logic [CoreE2W-1:0]   core_e2;
-  logic                 core_neg;
-  assign core_neg = active(cyc_q, StY + 2);
-  assign core_f = core_neg ? core_f_neg : core_f_small;
-  assign core_side_in = core_neg ? core_side_neg : core_side_small;
-  tva_fx_exp2_frac #(.FW(CoreFW), .E2W(CoreE2W), .SideW(CoreSideW)) u_exp2_core (
-    .clk_i(clk_i), .f_i(core_f), .side_i(core_side_in), .e2_o(core_e2), .side_o(core_side_out));
-  tva_fx_exp_small #(.InW(ExpArgW), .InF(tva_cfg_pkg::ExpArgF), .OutW(ExpSmallW), .OutF(tva_cfg_pkg::ExpSmallF),
-                     .ExtCore(1'b1))
-    u_exp_small (.clk_i(clk_i), .x_i(arg_q), .y_o(e_w), .core_f_o(core_f_small),
-                 .core_side_o(core_side_small), .core_e2_i(core_e2), .core_side_i(core_side_out));
-  tva_delay #(.W(LinW), .N(ExpLat)) u_lin_dly (.clk_i(clk_i), .d_i(lin_q), .q_o(lin_e));
-
-  // ---- StH: h = lin exp(arg)
-  localparam int HPW = LinW + ExpSmallW;
-  localparam int HPF = LinF + tva_cfg_pkg::ExpSmallF;
-  logic [HPW-1:0] h_p;
-  logic [HW-1:0]  h_d, h_q;
-  assign h_p = wd_p[HPW-1:0];
-  tva_fx_quant #(.InW(HPW), .InF(HPF), .InS(1'b0), .OutW(HW), .OutF(HF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_h_q (
-    .a_i(h_p), .y_o(h_d));
-  always_ff @(posedge clk_i) h_q <= h_d;
-
-  // ---- StCk: Ck = Fz h; coef = c1 + c2 (kappa + 1) (kappa + 1: one more bit, exact; c1 aligned
-  // to the product's fraction bits)
-  localparam int CkPW = FzW + HW;
-  localparam int CkPF = FzF + HF;
+  // coef = c1 + c2 (kappa + 1) (kappa + 1: one more bit, exact; c1 aligned to the product's
+  // fraction bits)
   localparam int K1W = KappaW + 1;
   localparam int C2PW = tva_cfg_pkg::ATsC2W + K1W;
   localparam int C2PF = tva_cfg_pkg::ATsC2F + KappaF;
   localparam int C1Al = C2PF - tva_cfg_pkg::ATsC1F;  // c1's left shift (>= 0)
   localparam int CoefSW = ((C2PW > tva_cfg_pkg::ATsC1W + 1 + C1Al) ? C2PW : tva_cfg_pkg::ATsC1W + 1 + C1Al) + 1;
-  logic [CkPW-1:0]          ck_p;
-  logic [CkW-1:0]           ck_d, ck_q;
   logic signed [K1W-1:0]    k1;
-  logic [C2PW-1:0]          c2_p;
   logic signed [CoefSW-1:0] coef_s;
   logic [CoefW-1:0]         coef_d, coef_q;
-  assign ck_p = sh_p[CkPW-1:0];
-  tva_fx_quant #(.InW(CkPW), .InF(CkPF), .InS(1'b0), .OutW(CkW), .OutF(CkF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_ck_q (
-    .a_i(ck_p), .y_o(ck_d));
-  assign k1 = K1W'(signed'(kappa_ck)) + (K1W'(1) <<< KappaF);
-  tva_fx_mul #(.AW(tva_cfg_pkg::ATsC2W), .AS(0), .BW(K1W), .BS(1)) u_c2_mul (
-    .a_i(ATsC2), .b_i(k1), .p_o(c2_p));
-  assign coef_s = CoefSW'(signed'(c2_p)) + (signed'(CoefSW'(ATsC1)) <<< C1Al);
+  assign k1 = K1W'(signed'(kappa_w)) + (K1W'(1) <<< KappaF);
+  assign coef_s = CoefSW'(signed'(ep[C2PW-1:0])) + (signed'(CoefSW'(ATsC1)) <<< C1Al);
   tva_fx_quant #(.InW(CoefSW), .InF(C2PF), .InS(1'b1), .OutW(CoefW), .OutF(CoefF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_coef_q (
     .a_i(coef_s), .y_o(coef_d));
-  always_ff @(posedge clk_i) begin
-    ck_q <= ck_d;
-    coef_q <= coef_d;
-  end
 
-  // ---- 1/h (unit from StH) and StKl: kl = mu / h
-  localparam int KlPW = MuW + InvHW;
-  localparam int KlPF = tva_cfg_pkg::MuF + tva_cfg_pkg::InvHF;
-  logic [InvHW-1:0] inv_h;
-  logic [KlPW-1:0]  kl_p;
-  logic [KlimW-1:0] kl_d;
-  tva_fx_recip_denorm #(.InW(HW), .InF(HF), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF), .CoreQzW(RecQzW))
-    u_recip_h (.clk_i(clk_i), .y_i(rec_y), .qz_i(rec_qz), .y_o(inv_h));
-  assign kl_p = sh_p[KlPW-1:0];
-  tva_fx_quant #(.InW(KlPW), .InF(KlPF), .InS(1'b0), .OutW(KlimW), .OutF(tva_cfg_pkg::KlimF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_kl_q (.a_i(kl_p), .y_o(kl_d));
+  // h = lin exp(arg)
+  localparam int HPW = LinW + ExpSmallW;
+  localparam int HPF = LinF + tva_cfg_pkg::ExpSmallF;
+  logic [HW-1:0] h_d;
+  tva_fx_quant #(.InW(HPW), .InF(HPF), .InS(1'b0), .OutW(HW), .OutF(HF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_h_q (
+    .a_i(ep[HPW-1:0]), .y_o(h_d));
 
-  // ---- StP: coef Ck (exact); gain = (d/2) Ck, sign by wheel side
+  // Ck = Fz h
+  localparam int CkPW = FzW + HW;
+  localparam int CkPF = FzF + HF;
+  logic [CkW-1:0] ck_d, ck_q;
+  tva_fx_quant #(.InW(CkPW), .InF(CkPF), .InS(1'b0), .OutW(CkW), .OutF(CkF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_ck_q (
+    .a_i(ep[CkPW-1:0]), .y_o(ck_d));
+
+  // coef Ck (exact)
   localparam int PPW = CoefW + CkW;
   localparam int PPF = CoefF + CkF;
+  logic [PPW-1:0] p_q;
+
+  // kl = mu / h
+  localparam int KlPW = MuW + InvHW;
+  localparam int KlPF = tva_cfg_pkg::MuF + tva_cfg_pkg::InvHF;
+  logic [KlimW-1:0] kl_d;
+  tva_fx_quant #(.InW(KlPW), .InF(KlPF), .InS(1'b0), .OutW(KlimW), .OutF(tva_cfg_pkg::KlimF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_kl_q (.a_i(ep[KlPW-1:0]), .y_o(kl_d));
+
+  // gain = (d/2) Ck, sign by wheel side
   localparam int GnPW = tva_cfg_pkg::HalfTrackW + CkW;
   localparam int GnPF = tva_cfg_pkg::HalfTrackF + CkF;
-  logic [PPW-1:0]   p_d, p_q;
-  logic [GnPW-1:0]  gn_p;
-  logic [GainW-1:0] gn_d;
-  assign p_d = wd_p[PPW-1:0];
-  assign gn_p = sh_p[GnPW-1:0];
+  logic [GainW-1:0] gn_d, gain_q;
   tva_fx_quant #(.InW(GnPW), .InF(GnPF), .InS(1'b0), .OutW(GainW), .OutF(tva_cfg_pkg::GainF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_gn_q (.a_i(gn_p), .y_o(gn_d));
-  always_ff @(posedge clk_i) p_q <= p_d;
+    u_gn_q (.a_i(ep[GnPW-1:0]), .y_o(gn_d));
 
-  // ---- StY: y = (coef Ck) / V
+  // y = (coef Ck) / V
   localparam int YPW = PPW + InvSpeedW;
   localparam int YPF = PPF + InvSpeedF;
-  logic [YPW-1:0] y_p;
-  logic [YW-1:0]  y_d, y_q;
-  tva_fx_mul #(.AW(PPW), .AS(0), .BW(InvSpeedW), .BS(0)) u_y_mul (.a_i(p_q), .b_i(inv_v), .p_o(y_p));
+  logic [YW-1:0] y_d;
   tva_fx_quant #(.InW(YPW), .InF(YPF), .InS(1'b0), .OutW(YW), .OutF(YF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_y_q (
-    .a_i(y_p), .y_o(y_d));
-  always_ff @(posedge clk_i) y_q <= y_d;
+    .a_i(ep[YPW-1:0]), .y_o(y_d));
 
-  // the shared reciprocal core's input (issue slots above)
-  always_comb begin
-    if (cyc_q == CntW'(1)) rec_x = {v_c, {(RecCoreW - SpeedW){1'b0}}};
-    else if (active(cyc_q, StH + 1)) rec_x = {h_q, {(RecCoreW - HW){1'b0}}};
-    else rec_x = {y_q, {(RecCoreW - YW){1'b0}}};
-  end
-
-  // ---- exp(-y) and 1/y (units from StY), aligned to StSer
-  logic [PhiWideW-1:0] phi_w, phi_a;
-  logic [InvYW-1:0]    inv_y, inv_y_a;
-  logic [PhiW-1:0]     phi_d;
-  tva_fx_exp_neg #(.InW(YW), .InF(YF), .OutW(PhiWideW), .OutF(PhiWideF), .ExtCore(1'b1))
-    u_exp_neg (.clk_i(clk_i), .x_i(y_q), .y_o(phi_w), .core_f_o(core_f_neg),
-               .core_side_o(core_side_neg), .core_e2_i(core_e2), .core_side_i(core_side_out));
-  tva_fx_recip_denorm #(.InW(YW), .InF(YF), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF), .CoreQzW(RecQzW))
-    u_recip_y (.clk_i(clk_i), .y_i(rec_y), .qz_i(rec_qz), .y_o(inv_y));
-  tva_delay #(.W(PhiWideW), .N(GLat - ExpLat)) u_phi_dly (.clk_i(clk_i), .d_i(phi_w), .q_o(phi_a));
-  tva_delay #(.W(InvYW), .N(GLat - RecLat)) u_inv_y_dly (.clk_i(clk_i), .d_i(inv_y), .q_o(inv_y_a));
-  // StPhiO: Phi = PhiT(exp(-y))
+  // Phi = PhiT(exp(-y))
+  logic [PhiW-1:0] phi_d, phi_q;
   tva_fx_quant #(.InW(PhiWideW), .InF(PhiWideF), .InS(1'b0), .OutW(PhiW), .OutF(tva_cfg_pkg::PhiF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_phi_q (.a_i(phi_w), .y_o(phi_d));
+    u_phi_q (.a_i(phiw_q), .y_o(phi_d));
 
-  // ---- series branch: y < 2^SmallYLog2 <=> the bits of y from YLoW up are zero; there y equals
-  // its low YLoW bits, so the series uses only those.
+  // series branch: y < 2^SmallYLog2 <=> the bits of y from YLoW up are zero; there y equals its
+  // low YLoW bits, so the series uses only those. y2 = Y2T(y y), y3 = Y3T(y2 y) (RND, WRAP).
   localparam int YLoW = YF + tva_cfg_pkg::SmallYLog2;
-  logic [YLoW:0]    ys_y, ys_a;  // {small, y[YLoW-1:0]}
-  logic [2*YLoW-1:0] y2_p;
-  logic [Y2W-1:0]    y2_d, y2_q;
-  logic [Y2W+YLoW-1:0] y3_p;
-  logic [Y3W-1:0]    y3_d, y3_q;
-  logic              small_q;
-  logic [YLoW-1:0]   ylo_q;
-  assign ys_y = {y_q[YW-1:YLoW] == '0, y_q[YLoW-1:0]};
-  tva_delay #(.W(YLoW + 1), .N(GLat - 1)) u_ys_dly (.clk_i(clk_i), .d_i(ys_y), .q_o(ys_a));
-  // StSer: y2 = Y2T(y y) (RND, WRAP), y3 = Y3T(y2 y) (RND, WRAP)
-  tva_fx_mul #(.AW(YLoW), .AS(0), .BW(YLoW), .BS(0)) u_y2_mul (
-    .a_i(ys_a[YLoW-1:0]), .b_i(ys_a[YLoW-1:0]), .p_o(y2_p));
+  logic            y_small;
+  logic [YLoW-1:0] ylo;
+  logic [Y2W-1:0]  y2_d, y2_q;
+  logic [Y3W-1:0]  y3_d, y3_q;
+  assign y_small = y_q[YW-1:YLoW] == '0;
+  assign ylo = y_q[YLoW-1:0];
   tva_fx_quant #(.InW(2 * YLoW), .InF(2 * YF), .InS(1'b0), .OutW(Y2W), .OutF(Y2F), .OutS(1'b0), .Round(1), .Sat(1'b0)) u_y2_q (
-    .a_i(y2_p), .y_o(y2_d));
-  tva_fx_mul #(.AW(Y2W), .AS(0), .BW(YLoW), .BS(0)) u_y3_mul (
-    .a_i(y2_d), .b_i(ys_a[YLoW-1:0]), .p_o(y3_p));
+    .a_i(ep[2*YLoW-1:0]), .y_o(y2_d));
   tva_fx_quant #(.InW(Y2W + YLoW), .InF(Y2F + YF), .InS(1'b0), .OutW(Y3W), .OutF(Y3F), .OutS(1'b0), .Round(1), .Sat(1'b0)) u_y3_q (
-    .a_i(y3_p), .y_o(y3_d));
-  always_ff @(posedge clk_i) begin
-    y2_q <= y2_d;
-    y3_q <= y3_d;
-    small_q <= ys_a[YLoW];
-    ylo_q <= ys_a[YLoW-1:0];
-  end
+    .a_i(ep[Y2W+YLoW-1:0]), .y_o(y3_d));
 
-  // ---- StG: g = 1 - y/2 + y2/6 - y3/24 (series, all terms aligned to SerF fraction bits, exact)
-  //           or (1 - exp(-y)) / y (1 - exp(-y): two more bits, signed, exact)
+  // g = 1 - y/2 + y2/6 - y3/24 (series, all terms aligned to SerF fraction bits, exact)
+  //  or (1 - exp(-y)) / y (1 - exp(-y): two more bits, signed, exact)
   localparam int T1F = YF + 1;                                        // y * 1/2
-  localparam int T2F = Y2F + tva_cfg_pkg::SerSixthF;                   // y2 * 1/6
-  localparam int T3F = Y3F + tva_cfg_pkg::SerTwentyFourthF;            // y3 * 1/24
-  localparam int SerF12 = (T1F > T2F) ? T1F : T2F;
-  localparam int SerF = (SerF12 > T3F) ? SerF12 : T3F;
+  localparam int ST2F = Y2F + tva_cfg_pkg::SerSixthF;                 // y2 * 1/6
+  localparam int ST3F = Y3F + tva_cfg_pkg::SerTwentyFourthF;          // y3 * 1/24
+  localparam int SerF12 = (T1F > ST2F) ? T1F : ST2F;
+  localparam int SerF = (SerF12 > ST3F) ? SerF12 : ST3F;
   localparam int SerSW = SerF + 4;  // |terms| < 2, so SerF + 4 bits hold the sum exactly
   localparam int T2PW = Y2W + tva_cfg_pkg::SerSixthW;
   localparam int T3PW = Y3W + tva_cfg_pkg::SerTwentyFourthW;
   localparam int OmpW = PhiWideW + 2;
   localparam int GrPW = OmpW + InvYW;
   localparam int GrPF = PhiWideF + tva_cfg_pkg::InvYF;
-  logic [T2PW-1:0]         t2_p;
-  logic [T3PW-1:0]         t3_p;
+  logic [T2PW-1:0]         st2_q;
+  logic [T3PW-1:0]         st3_q;
   logic signed [SerSW-1:0] ser_s;
   logic [GRatioW-1:0]      gs_d, gr_d, g_q;
   logic signed [OmpW-1:0]  omp;
-  logic [GrPW-1:0]         gr_p;
-  tva_fx_mul #(.AW(Y2W), .AS(0), .BW(tva_cfg_pkg::SerSixthW), .BS(0)) u_t2_mul (
-    .a_i(y2_q), .b_i(SerSixth), .p_o(t2_p));
-  tva_fx_mul #(.AW(Y3W), .AS(0), .BW(tva_cfg_pkg::SerTwentyFourthW), .BS(0)) u_t3_mul (
-    .a_i(y3_q), .b_i(SerTwentyFourth), .p_o(t3_p));
   assign ser_s = (SerSW'(1) <<< SerF)
-               - (signed'(SerSW'(ylo_q)) <<< (SerF - T1F))
-               + (signed'(SerSW'(t2_p)) <<< (SerF - T2F))
-               - (signed'(SerSW'(t3_p)) <<< (SerF - T3F));
+               - (signed'(SerSW'(ylo)) <<< (SerF - T1F))
+               + (signed'(SerSW'(st2_q)) <<< (SerF - ST2F))
+               - (signed'(SerSW'(st3_q)) <<< (SerF - ST3F));
   tva_fx_quant #(.InW(SerSW), .InF(SerF), .InS(1'b1), .OutW(GRatioW), .OutF(GRatioF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_gs_q (
     .a_i(ser_s), .y_o(gs_d));
-  assign omp = (OmpW'(1) <<< PhiWideF) - signed'(OmpW'(phi_a));
-  tva_fx_mul #(.AW(OmpW), .AS(1), .BW(InvYW), .BS(0)) u_gr_mul (.a_i(omp), .b_i(inv_y_a), .p_o(gr_p));
+  assign omp = (OmpW'(1) <<< PhiWideF) - signed'(OmpW'(phiw_q));
   tva_fx_quant #(.InW(GrPW), .InF(GrPF), .InS(1'b1), .OutW(GRatioW), .OutF(GRatioF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_gr_q (
-    .a_i(gr_p), .y_o(gr_d));
-  always_ff @(posedge clk_i) g_q <= small_q ? gs_d : gr_d;
+    .a_i(ep[GrPW-1:0]), .y_o(gr_d));
 
-  // ---- StGamma: Gamma = b Ts g
+  // Gamma = b Ts g
   localparam int GmPW = BTsW + GRatioW;
   localparam int GmPF = tva_cfg_pkg::BTsF + GRatioF;
-  logic [GmPW-1:0]   gm_p;
   logic [GammaW-1:0] gamma_d;
-  tva_fx_mul #(.AW(BTsW), .AS(0), .BW(GRatioW), .BS(0)) u_gm_mul (.a_i(bts_q), .b_i(g_q), .p_o(gm_p));
   tva_fx_quant #(.InW(GmPW), .InF(GmPF), .InS(1'b0), .OutW(GammaW), .OutF(tva_cfg_pkg::GammaF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_gm_q (.a_i(gm_p), .y_o(gamma_d));
+    u_gm_q (.a_i(ep[GmPW-1:0]), .y_o(gamma_d));
 
   // ---------------------------------------------------------------- response form
-  // G chain: entry k of gch holds G_k of the wheel at stage StGamma + k (G_0 = Gamma; GmT =
-  // GammaT, checked above). G_k = GmT(Phi G_{k-1}) (product F = PhiF + GmF).
-  // One multiplier for the chain: stage StGamma + k holds a wheel at most every S clocks and
-  // S >= Horizon, so at most one k is in front of its register at a time.
+  // G_k = GmT(Phi G_{k-1}) (F = PhiF + GmF, GmT = GammaT); M_m = MCoefT(g G_m) (F = GainF + GmF,
+  // signed); X_0 = XAccT(x0), X_{j+1} = XAccT(Phi X_j) (F = PhiF + XAccF); MzX_{j+1} =
+  // MzAccT(sum_i g_i X_{j+1,i}) (F = GainF + XAccF = MzXSumF, the sum exact in MzXSumT whatever
+  // the order). gk_q holds the running wheel's last G, xk_q its last X.
   localparam int GkPW = PhiW + GmW;
-  logic [Horizon*GmW-1:0] gch_d, gch_q;
-  logic [PhiW-1:0] gk_a;
-  logic [GmW-1:0]  gk_b;
-  logic [GkPW-1:0] gk_p;
-  always_comb begin
-    gk_a = phi_o[wheel_at(cyc_q, CntW'(StGamma + 1))*PhiW +: PhiW];
-    gk_b = gch_q[0 +: GmW];
-    for (int k = 2; k < Horizon; k++) begin
-      if (active(cyc_q, StGamma + k)) begin
-        gk_a = phi_o[wheel_at(cyc_q, CntW'(StGamma + k))*PhiW +: PhiW];
-        gk_b = gch_q[(k-1)*GmW +: GmW];
-      end
-    end
-  end
-  tva_fx_mul #(.AW(PhiW), .AS(0), .BW(GmW), .BS(0)) u_gk_mul (.a_i(gk_a), .b_i(gk_b), .p_o(gk_p));
-  assign gch_d[0 +: GmW] = gamma_d;
-  for (genvar k = 1; k < Horizon; k++) begin : g_gk
-    tva_fx_quant #(.InW(GkPW), .InF(PhiF + GmF), .InS(1'b0), .OutW(GmW), .OutF(GmF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-      u_gk_q (.a_i(gk_p), .y_o(gch_d[k*GmW +: GmW]));
-  end
-  always_ff @(posedge clk_i) gch_q <= gch_d;
-
-  // M_m = MCoefT(g G_m) at stage StM0 + m (product F = GainF + GmF, signed).
-  // (one multiplier, as the G chain)
   localparam int MmPW = GainW + GmW;
-  logic [Horizon*MCoefW-1:0] mc_d;
-  logic [GainW-1:0] mm_a;
-  logic [GmW-1:0]   mm_b;
-  logic [MmPW-1:0]  mm_p;
-  always_comb begin
-    mm_a = gain_o[wheel_at(cyc_q, CntW'(StM0))*GainW +: GainW];
-    mm_b = gch_q[0 +: GmW];
-    for (int m = 1; m < Horizon; m++) begin
-      if (active(cyc_q, StM0 + m)) begin
-        mm_a = gain_o[wheel_at(cyc_q, CntW'(StM0 + m))*GainW +: GainW];
-        mm_b = gch_q[m*GmW +: GmW];
-      end
-    end
-  end
-  tva_fx_mul #(.AW(GainW), .AS(1), .BW(GmW), .BS(0)) u_mm_mul (.a_i(mm_a), .b_i(mm_b), .p_o(mm_p));
-  for (genvar m = 0; m < Horizon; m++) begin : g_mm
-    tva_fx_quant #(.InW(MmPW), .InF(GainF + GmF), .InS(1'b1), .OutW(MCoefW), .OutF(MCoefF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-      u_mm_q (.a_i(mm_p), .y_o(mc_d[m*MCoefW +: MCoefW]));
-  end
-
-  // X chain: entry j of xch holds X_{j+1} of the wheel at stage StX0 + 1 + j.
-  // X_0 = XAccT(x0); X_{j+1} = XAccT(Phi X_j) (product F = PhiF + XAccF).
   localparam int XjPW = PhiW + XAccW;
-  logic [WIdxW-1:0]          w_x0;
-  logic [XAccW-1:0]          xs0;
-  logic [Horizon*XAccW-1:0]  xch_d, xch_q;
-  assign w_x0 = wheel_at(cyc_q, CntW'(StX0 + 1));
-  tva_fx_quant #(.InW(KappaW), .InF(KappaF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_xs0_q (.a_i(x0_o[w_x0*KappaW +: KappaW]), .y_o(xs0));
-  // (one multiplier, as the G chain)
-  logic [PhiW-1:0]  xj_a;
-  logic [XAccW-1:0] xj_b;
-  logic [XjPW-1:0]  xj_p;
-  always_comb begin
-    xj_a = phi_o[wheel_at(cyc_q, CntW'(StX0 + 1))*PhiW +: PhiW];
-    xj_b = xs0;
-    for (int j = 1; j < Horizon; j++) begin
-      if (active(cyc_q, StX0 + 1 + j)) begin
-        xj_a = phi_o[wheel_at(cyc_q, CntW'(StX0 + 1 + j))*PhiW +: PhiW];
-        xj_b = xch_q[(j-1)*XAccW +: XAccW];
-      end
-    end
-  end
-  tva_fx_mul #(.AW(PhiW), .AS(0), .BW(XAccW), .BS(1)) u_xj_mul (.a_i(xj_a), .b_i(xj_b), .p_o(xj_p));
-  for (genvar j = 0; j < Horizon; j++) begin : g_xj
-    tva_fx_quant #(.InW(XjPW), .InF(PhiF + XAccF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-      u_xj_q (.a_i(xj_p), .y_o(xch_d[j*XAccW +: XAccW]));
-  end
-  always_ff @(posedge clk_i) xch_q <= xch_d;
-
-  // MzX_{j+1} = MzAccT(sum_i g_i X_{j+1,i}): at stage StX0 + 2 + j each wheel adds its exact
-  // product (F = GainF + XAccF = MzXSumF) to a running sum in MzXSumT (wheel 0 starts it, the
-  // sum of the four is exact in that type whatever the order); wheel Wheels-1's sum is rounded.
-  // (one multiplier, as the G chain; each running sum holds between its wheels)
   localparam int GxPW = GainW + XAccW;
-  logic [GainW-1:0] gx_a;
-  logic [XAccW-1:0] gx_b;
-  logic [GxPW-1:0]  gx_p;
+  logic st_gk, st_mm, st_xj, st_gx, st_x0;
+  logic [GmW-1:0]    gk_d, gk_q;
+  logic [MCoefW-1:0] mm_d;
+  logic [XAccW-1:0]  xs0, xj_d, xk_q;
   always_comb begin
-    gx_a = gain_o[wheel_at(cyc_q, CntW'(StX0 + 2))*GainW +: GainW];
-    gx_b = xch_q[0 +: XAccW];
-    for (int j = 1; j < Horizon; j++) begin
-      if (active(cyc_q, StX0 + 2 + j)) begin
-        gx_a = gain_o[wheel_at(cyc_q, CntW'(StX0 + 2 + j))*GainW +: GainW];
-        gx_b = xch_q[j*XAccW +: XAccW];
-      end
+    st_gk = 1'b0;
+    st_mm = 1'b0;
+    st_xj = 1'b0;
+    st_gx = 1'b0;
+    for (int k = 1; k < Horizon; k++) st_gk = st_gk | on_q[SGam + 2 * k];
+    for (int m = 0; m < Horizon; m++) st_mm = st_mm | on_q[SGam + 1 + 2 * m];
+    for (int j = 0; j < Horizon; j++) begin
+      st_xj = st_xj | on_q[SX0 + 2 * j];
+      st_gx = st_gx | on_q[SX0 + 2 * j + 1];
     end
   end
-  tva_fx_mul #(.AW(GainW), .AS(1), .BW(XAccW), .BS(1)) u_gx_mul (.a_i(gx_a), .b_i(gx_b), .p_o(gx_p));
-  for (genvar j = 0; j < Horizon; j++) begin : g_mzx
-    logic [WIdxW-1:0]   w;
-    logic [MzXSumW-1:0] acc_d, acc_q;
-    logic [MzAccW-1:0]  mzx_d;
-    assign w = wheel_at(cyc_q, CntW'(StX0 + 2 + j));
-    assign acc_d = ((w == '0) ? '0 : acc_q) + MzXSumW'(signed'(gx_p));
-    tva_fx_quant #(.InW(MzXSumW), .InF(MzXSumF), .InS(1'b1), .OutW(MzAccW), .OutF(MzAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-      u_mzx_q (.a_i(acc_d), .y_o(mzx_d));
-    always_ff @(posedge clk_i) begin
-      if (active(cyc_q, StX0 + 2 + j)) acc_q <= acc_d;
-      if (writes(cyc_q, StX0 + 2 + j, Wheels - 1)) mzx_o[j*MzAccW +: MzAccW] <= mzx_d;
+  assign st_x0 = on_q[SX0];
+  tva_fx_quant #(.InW(GkPW), .InF(PhiF + GmF), .InS(1'b0), .OutW(GmW), .OutF(GmF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_gk_q (.a_i(ep[GkPW-1:0]), .y_o(gk_d));
+  tva_fx_quant #(.InW(MmPW), .InF(GainF + GmF), .InS(1'b1), .OutW(MCoefW), .OutF(MCoefF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_mm_q (.a_i(ep[MmPW-1:0]), .y_o(mm_d));
+  tva_fx_quant #(.InW(KappaW), .InF(KappaF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_xs0_q (.a_i(kappa_w), .y_o(xs0));
+  tva_fx_quant #(.InW(XjPW), .InF(PhiF + XAccF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_xj_q (.a_i(ep[XjPW-1:0]), .y_o(xj_d));
+  // MzX sums: entry j accumulates at SX0 + 2j + 1 (wheel 0 starts it)
+  logic [MzXSumW-1:0] gx_sum;
+  logic [MzAccW-1:0]  mzx_d;
+  logic [Horizon*MzXSumW-1:0] acc_q;
+  logic [MzXSumW-1:0] acc_j;
+  always_comb begin
+    acc_j = '0;
+    for (int j = 0; j < Horizon; j++) begin
+      if (on_q[SX0 + 2 * j + 1] && wh_q != '0) acc_j = acc_q[j*MzXSumW +: MzXSumW];
+    end
+  end
+  assign gx_sum = acc_j + MzXSumW'(signed'(ep[GxPW-1:0]));
+  tva_fx_quant #(.InW(MzXSumW), .InF(MzXSumF), .InS(1'b1), .OutW(MzAccW), .OutF(MzAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
+    u_mzx_q (.a_i(gx_sum), .y_o(mzx_d));
+
+  // ---------------------------------------------------------------- the engine's operands
+  // One step at a time (one-hot on_q / pon_q): an AND-OR of each step's operands.
+  always_comb begin
+    ea = '0;
+    eb = '0;
+    // prologue
+    ea = ea | ({EaW{pon_q[PNv]}} & EaW'(InvScale)); eb = eb | ({EbW{pon_q[PNv]}} & EbW'(signed'(req_mzref_q)));
+    ea = ea | ({EaW{pon_q[PDd]}} & EaW'(ScaGain)); eb = eb | ({EbW{pon_q[PDd]}} & EbW'(signed'(req_mzref_q)));
+    ea = ea | ({EaW{pon_q[PBts]}} & EaW'(BTsCoef)); eb = eb | ({EbW{pon_q[PBts]}} & EbW'(inv_v_w));
+    // reciprocal Newton steps (all three formats)
+    ea = ea | ({EaW{rec_my}} & EaW'(ry_q)); eb = eb | ({EbW{rec_my}} & EbW'(rm_q));
+    ea = ea | ({EaW{rec_ny}} & EaW'(ry_q)); eb = eb | ({EbW{rec_ny}} & EbW'(corr_q));
+    // exp2_frac (both exps)
+    ea = ea | ({EaW{exp_t}} & EaW'(ef_q[LoW-1:0])); eb = eb | ({EbW{exp_t}} & EbW'(Ln2));
+    ea = ea | ({EaW{exp_t2}} & EaW'(et_q)); eb = eb | ({EbW{exp_t2}} & EbW'(et_q));
+    ea = ea | ({EaW{exp_ts}} & EaW'(et_q)); eb = eb | ({EbW{exp_ts}} & EbW'(Sixth));
+    ea = ea | ({EaW{exp_t3}} & EaW'(et2_q)); eb = eb | ({EbW{exp_t3}} & EbW'(ets_q));
+    ea = ea | ({EaW{exp_e2}} & EaW'(rom)); eb = eb | ({EbW{exp_e2}} & EbW'(epoly_q));
+    // wheel steps
+    ea = ea | ({EaW{on_q[SDfz]}} & EaW'(InvFz0)); eb = eb | ({EbW{on_q[SDfz]}} & EbW'(fz_w));
+    ea = ea | ({EaW{on_q[SArg]}} & EaW'(signed'(Pkx3))); eb = eb | ({EbW{on_q[SArg]}} & EbW'(signed'(dfz_q)));
+    ea = ea | ({EaW{on_q[SLin]}} & EaW'(signed'(Pkx2))); eb = eb | ({EbW{on_q[SLin]}} & EbW'(signed'(dfz_q)));
+    ea = ea | ({EaW{on_q[SZs]}} & EaW'(signed'(arg_q))); eb = eb | ({EbW{on_q[SZs]}} & EbW'(Log2e));
+    ea = ea | ({EaW{on_q[SCoef]}} & EaW'(ATsC2)); eb = eb | ({EbW{on_q[SCoef]}} & EbW'(signed'(k1)));
+    ea = ea | ({EaW{on_q[SH]}} & EaW'(lin_q)); eb = eb | ({EbW{on_q[SH]}} & EbW'(e_q));
+    ea = ea | ({EaW{on_q[SCk]}} & EaW'(fz_w)); eb = eb | ({EbW{on_q[SCk]}} & EbW'(h_q));
+    ea = ea | ({EaW{on_q[SP]}} & EaW'(coef_q)); eb = eb | ({EbW{on_q[SP]}} & EbW'(ck_q));
+    ea = ea | ({EaW{on_q[SKl]}} & EaW'(req_mu_q)); eb = eb | ({EbW{on_q[SKl]}} & EbW'(inv_h));
+    ea = ea | ({EaW{on_q[SGn]}} & EaW'(HalfTrack)); eb = eb | ({EbW{on_q[SGn]}} & EbW'(ck_q));
+    ea = ea | ({EaW{on_q[SY]}} & EaW'(inv_v)); eb = eb | ({EbW{on_q[SY]}} & EbW'(p_q));
+    ea = ea | ({EaW{on_q[SZn]}} & EaW'(y_q)); eb = eb | ({EbW{on_q[SZn]}} & EbW'(Log2e));
+    ea = ea | ({EaW{on_q[SY2]}} & EaW'(ylo)); eb = eb | ({EbW{on_q[SY2]}} & EbW'(ylo));
+    ea = ea | ({EaW{on_q[SY3]}} & EaW'(ylo)); eb = eb | ({EbW{on_q[SY3]}} & EbW'(y2_q));
+    ea = ea | ({EaW{on_q[ST2]}} & EaW'(SerSixth)); eb = eb | ({EbW{on_q[ST2]}} & EbW'(y2_q));
+    ea = ea | ({EaW{on_q[ST3]}} & EaW'(SerTwentyFourth)); eb = eb | ({EbW{on_q[ST3]}} & EbW'(y3_q));
+    ea = ea | ({EaW{on_q[SG]}} & EaW'(signed'(omp))); eb = eb | ({EbW{on_q[SG]}} & EbW'(inv_y));
+    ea = ea | ({EaW{on_q[SGam]}} & EaW'(bts_q)); eb = eb | ({EbW{on_q[SGam]}} & EbW'(g_q));
+    ea = ea | ({EaW{st_gk}} & EaW'(phi_q)); eb = eb | ({EbW{st_gk}} & EbW'(gk_q));
+    ea = ea | ({EaW{st_mm}} & EaW'(signed'(gain_q))); eb = eb | ({EbW{st_mm}} & EbW'(gk_q));
+    ea = ea | ({EaW{st_xj}} & EaW'(phi_q)); eb = eb | ({EbW{st_xj}} & EbW'(signed'(st_x0 ? xs0 : xk_q)));
+    ea = ea | ({EaW{st_gx}} & EaW'(signed'(gain_q))); eb = eb | ({EbW{st_gx}} & EbW'(signed'(xk_q)));
+  end
+
+  // ---------------------------------------------------------------- step registers and outputs
+  always_ff @(posedge clk_i) begin
+    if (on_q[SDfz]) dfz_q <= dfz_d;
+    if (on_q[SArg]) arg_q <= arg_d;
+    if (on_q[SLin]) lin_q <= lin_d;
+    if (on_q[SCoef]) coef_q <= coef_d;
+    if (on_q[SH]) h_q <= h_d;
+    if (on_q[SCk]) ck_q <= ck_d;
+    if (on_q[SP]) p_q <= ep[PPW-1:0];
+    if (on_q[SGn]) gain_q <= RightWheels[wh_q] ? gn_d : GainW'(-signed'(gn_d));
+    if (on_q[SY]) y_q <= y_d;
+    if (on_q[SY3]) phi_q <= phi_d;
+    if (on_q[SY2]) y2_q <= y2_d;
+    if (on_q[SY3]) y3_q <= y3_d;
+    if (on_q[ST2]) st2_q <= ep[T2PW-1:0];
+    if (on_q[ST3]) st3_q <= ep[T3PW-1:0];
+    if (on_q[SG]) g_q <= y_small ? gs_d : gr_d;
+    if (on_q[SGam]) gk_q <= gamma_d;
+    if (st_gk) gk_q <= gk_d;
+    if (st_xj) xk_q <= xj_d;
+    for (int j = 0; j < Horizon; j++) begin
+      if (on_q[SX0 + 2 * j + 1]) acc_q[j*MzXSumW +: MzXSumW] <= gx_sum;
     end
   end
 
-  // ---------------------------------------------------------------- shared multipliers' operands
-  // users of one multiplier must never hold a wheel at the same clock
-  function automatic bit meet(input int s1, input int s2);
-    int d;
-    d = (s1 > s2) ? s1 - s2 : s2 - s1;
-    meet = d % S == 0 && d < S * Wheels;
-  endfunction
-  if (meet(StDfz, StCk) || meet(StDfz, StKl) || meet(StDfz, StP) || meet(StCk, StKl)
-      || meet(StCk, StP) || meet(StKl, StP) || meet(StH, StP)) begin : g_check_shared_slots
-    $error("tva_setup: two users of a shared multiplier hold wheels at the same clock");
-  end
-  always_comb begin
-    sh_a = ShAW'(fz_dfz);
-    sh_b = ShBW'(InvFz0);
-    if (active(cyc_q, StCk)) begin
-      sh_a = ShAW'(fz_ck);
-      sh_b = ShBW'(h_q);
-    end else if (active(cyc_q, StKl)) begin
-      sh_a = ShAW'(req_mu_q);
-      sh_b = ShBW'(inv_h);
-    end else if (active(cyc_q, StP)) begin
-      sh_a = ShAW'(HalfTrack);
-      sh_b = ShBW'(ck_q);
-    end
-    wd_a = WdAW'(lin_e);
-    wd_b = WdBW'(e_w);
-    if (active(cyc_q, StP)) begin
-      wd_a = WdAW'(coef_q);
-      wd_b = WdBW'(ck_q);
-    end
-  end
-
-  // ---------------------------------------------------------------- per-wheel output registers
   for (genvar w = 0; w < Wheels; w++) begin : g_out
-    logic fz_zero;
-    assign fz_zero = req_fz_q[w*FzW +: FzW] == '0;
+    logic sel;
+    assign sel = wh_q == WIdxW'(w);
     always_ff @(posedge clk_i) begin
-      if (writes(cyc_q, StCk, w)) ck_o[w*CkW +: CkW] <= ck_d;
-      if (writes(cyc_q, StP, w)) begin
+      if (sel && on_q[SCk]) ck_o[w*CkW +: CkW] <= ck_d;
+      if (sel && on_q[SGn]) begin
         // kWheelSide: right wheels +1, left wheels -1 (GainT(-gain) never saturates: gain >= 0)
         gain_o[w*GainW +: GainW] <= RightWheels[w] ? gn_d : GainW'(-signed'(gn_d));
       end
-      if (writes(cyc_q, StKl, w)) begin
+      if (sel && on_q[SKl]) begin
         klim_o[w*KlimW +: KlimW] <= (fz_zero || kl_d >= KappaMax) ? KappaMax : kl_d;
       end
-      if (writes(cyc_q, StPhiO, w)) phi_o[w*PhiW +: PhiW] <= phi_d;
-      if (writes(cyc_q, StGamma, w)) gamma_o[w*GammaW +: GammaW] <= gamma_d;
+      if (sel && on_q[SY3]) phi_o[w*PhiW +: PhiW] <= phi_d;
+      if (sel && on_q[SGam]) gamma_o[w*GammaW +: GammaW] <= gamma_d;
     end
-    for (genvar k = 0; k < Horizon - 1; k++) begin : g_gm
+    for (genvar k = 1; k < Horizon; k++) begin : g_gm
       always_ff @(posedge clk_i) begin
-        if (writes(cyc_q, StGamma + 1 + k, w)) gm_o[(k*Wheels + w)*GmW +: GmW] <= gch_d[(k+1)*GmW +: GmW];
+        if (sel && on_q[SGam + 2 * k]) gm_o[((k-1)*Wheels + w)*GmW +: GmW] <= gk_d;
       end
     end
     for (genvar m = 0; m < Horizon; m++) begin : g_mc
       always_ff @(posedge clk_i) begin
-        if (writes(cyc_q, StM0 + m, w)) mc_o[(m*Wheels + w)*MCoefW +: MCoefW] <= mc_d[m*MCoefW +: MCoefW];
+        if (sel && on_q[SGam + 1 + 2 * m]) mc_o[(m*Wheels + w)*MCoefW +: MCoefW] <= mm_d;
       end
     end
     for (genvar j = 0; j < Horizon; j++) begin : g_xs
       always_ff @(posedge clk_i) begin
-        if (writes(cyc_q, StX0 + 1 + j, w)) xs_o[(j*Wheels + w)*XAccW +: XAccW] <= xch_d[j*XAccW +: XAccW];
+        if (sel && on_q[SX0 + 2 * j]) xs_o[(j*Wheels + w)*XAccW +: XAccW] <= xj_d;
       end
+    end
+  end
+  for (genvar j = 0; j < Horizon; j++) begin : g_mzx
+    always_ff @(posedge clk_i) begin
+      if (wh_q == WIdxW'(Wheels - 1) && on_q[SX0 + 2 * j + 1]) mzx_o[j*MzAccW +: MzAccW] <= mzx_d;
     end
   end
 endmodule

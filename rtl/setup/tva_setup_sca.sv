@@ -2,8 +2,9 @@
 // for bit: D = Mz_ref Re / (2 d) (ScaDiff), common = Tt_c / 4, room = Te_max - |common|,
 // T_i = common +- min(|D|, room) (sign by wheel side and sgn D), clamped to +-Te_max.
 //
-// Latency 2 (rtl/README.md convention): ttc_i and mzref_i sampled at edge k give sca_o after
-// edge k + 1. Free-running datapath, no reset; the set-up holds its inputs for a whole solve.
+// D's product Mz_ref ScaGain (exact) comes from the set-up's product engine (dd_p_i); load_i
+// samples it with ttc_i (stage 1), sca_o follows one edge later (stage 2, free-running from the
+// stage-1 registers, which hold until the next load_i). No reset (datapath).
 `default_nettype none
 
 // Port widths: parameters with the package's values (do not override; see tva_setup.sv).
@@ -11,11 +12,13 @@ module tva_setup_sca #(
   parameter int Wheels  = tva_cfg_pkg::Wheels,
   parameter int TotalW  = tva_cfg_pkg::TotalW,
   parameter int MzRefW  = tva_cfg_pkg::MzRefW,
-  parameter int TorqueW = tva_cfg_pkg::TorqueW
+  parameter int TorqueW = tva_cfg_pkg::TorqueW,
+  parameter int ScaGainW = tva_cfg_pkg::ScaGainW
 ) (
   input  logic                      clk_i,
+  input  logic                      load_i,   // sample dd_p_i and ttc_i
   input  logic [TotalW-1:0]         ttc_i,    // Tt_c (clamped)
-  input  logic [MzRefW-1:0]         mzref_i,  // Mz_ref [Nm]
+  input  logic [MzRefW+ScaGainW-1:0] dd_p_i,  // Mz_ref [Nm] x ScaGain, exact
   output logic [Wheels*TorqueW-1:0] sca_o
 );
   localparam int TorqueF = tva_cfg_pkg::TorqueF;
@@ -29,11 +32,10 @@ module tva_setup_sca #(
   // Package constants used in logic, as local copies (a tva_cfg_pkg:: constant in an expression
   // makes Verilator 5.006 -Wall report every unused package parameter).
   localparam logic [Wheels-1:0] RightWheels = tva_cfg_pkg::RightWheels;
-  localparam logic [tva_cfg_pkg::ScaGainW-1:0] ScaGain = tva_cfg_pkg::ScaGainRaw;
   localparam logic [TorqueW-1:0] TeMax = tva_cfg_pkg::TeMaxRaw;
 
-  // D = Mz_ref x ScaGain: product rule (W and F add).
-  localparam int DdPW = MzRefW + tva_cfg_pkg::ScaGainW;
+  // D = Mz_ref x ScaGain (dd_p_i): product rule (W and F add).
+  localparam int DdPW = MzRefW + ScaGainW;
   localparam int DdPF = tva_cfg_pkg::MzRefF + tva_cfg_pkg::ScaGainF;
   // room = Te_max - |common| with ComF fraction bits (Te_max aligned up from TorqueF), exact.
   localparam int RoomW = ((TorqueW + ComF - TorqueF > ComW) ? TorqueW + ComF - TorqueF : ComW) + 1;
@@ -42,18 +44,17 @@ module tva_setup_sca #(
 
   // ---- stage 1: D rounded into ScaDiff; common = Tt_c / 4 = Tt_c's pattern with ComF = TotalF + 2
   // fraction bits (ScaCommon is two bits wider than Total with the same integer bits).
-  logic [DdPW-1:0]  dd_p;
   logic [DiffW-1:0] dd_d, dd_q;
   logic [ComW-1:0]  com_q;
 
-  tva_fx_mul #(.AW(MzRefW), .AS(1), .BW(tva_cfg_pkg::ScaGainW), .BS(0)) u_dd_mul (
-    .a_i(mzref_i), .b_i(ScaGain), .p_o(dd_p));
   tva_fx_quant #(.InW(DdPW), .InF(DdPF), .InS(1'b1), .OutW(DiffW), .OutF(DiffF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_dd_q (
-    .a_i(dd_p), .y_o(dd_d));
+    .a_i(dd_p_i), .y_o(dd_d));
 
   always_ff @(posedge clk_i) begin
-    dd_q  <= dd_d;
-    com_q <= ComW'(signed'(ttc_i));
+    if (load_i) begin
+      dd_q  <= dd_d;
+      com_q <= ComW'(signed'(ttc_i));
+    end
   end
 
   // ---- stage 2: magnitude, the four torques
