@@ -40,7 +40,6 @@ module tva_fx_quant #(
   localparam logic signed [WW-1:0] MinV = OutS ? -(WW'(1) <<< (OutW - 1)) : '0;
 
   logic signed [WW-1:0] src;   // the exact source value in units of 2^-(InF + Up)
-  logic signed [WW-1:0] fl;    // floor(src / 2^Dn)
   logic                 qb;    // first dropped bit (half an output LSB)
   logic                 rb;    // any further dropped bit
   logic                 inc;   // rounding increment
@@ -52,7 +51,6 @@ module tva_fx_quant #(
     assign src = $signed(WW'(a_i)) <<< Up;
   end
 
-  assign fl = src >>> Dn;
   if (Dn >= 1) begin : g_qb
     assign qb = src[Dn-1];
   end else begin : g_no_qb
@@ -71,7 +69,18 @@ module tva_fx_quant #(
       default: inc = 1'b0;
     endcase
   end
-  assign rnd = fl + WW'(inc);
+  // fl = src >>> Dn, and the rounding increment added to src's kept bits only (FlW bits, with
+  // src's two headroom bits: the sum cannot overflow), then sign-extended: an adder of FlW bits
+  // instead of WW.
+  if (Dn <= WW - 2) begin : g_rnd_narrow
+    localparam int FlW = WW - Dn;
+    logic signed [FlW-1:0] fl_n, rnd_n;
+    assign fl_n = src[WW-1:Dn];
+    assign rnd_n = fl_n + FlW'(inc);
+    assign rnd = WW'(rnd_n);
+  end else begin : g_rnd_wide
+    assign rnd = (src >>> Dn) + WW'(inc);
+  end
 
   if (Sat) begin : g_sat
     // In range exactly when the bits above the output's sign (signed) or above its width

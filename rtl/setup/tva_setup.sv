@@ -203,9 +203,10 @@ module tva_setup #(
   localparam int PNy1 = 2;  //               y (2 - m y)
   localparam int PMy2 = 3;  // 1/V Newton 2: m y
   localparam int PNy2 = 4;  //               y (2 - m y)
-  localparam int PDd  = 5;  // Mz_ref ScaGain (SCA D); 1/V on its denormaliser
-  localparam int PBts = 6;  // b Ts = BTsCoef / V;  1/V held
-  localparam int NP   = 7;
+  localparam int PDnv = 5;  // 1/V = y 2^q (denormalised, rounded) -> held
+  localparam int PDd  = 6;  // Mz_ref ScaGain (SCA D)
+  localparam int PBts = 7;  // b Ts = BTsCoef / V
+  localparam int NP   = 8;
   // Wheel steps (wheel i runs step s while on_q[s] and wh_q = i, i = 0..Wheels-1 in turn; the
   // names are those of kSetupWheelBodySteps, then the response form, 4 Horizon steps).
   localparam int SDfz  = 0;   // dfz = Fz InvFz0 - 1
@@ -224,26 +225,28 @@ module tva_setup #(
   localparam int SNyh1 = 13;  //               y (2 - m y)
   localparam int SMyh2 = 14;  // 1/h Newton 2: m y
   localparam int SNyh2 = 15;  //               y (2 - m y)
-  localparam int SP    = 16;  // coef Ck (exact);  1/h on its denormaliser
-  localparam int SKl   = 17;  // klim = min(kappa_max, mu / h) -> klim_o
-  localparam int SGn   = 18;  // gain = +-(d/2) Ck -> gain_o
-  localparam int SY    = 19;  // y = coef Ck / V
-  localparam int SZn   = 20;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
-  localparam int SMyy1 = 21;  // 1/y Newton 1: m y
-  localparam int STn   = 22;  // exp_neg t
-  localparam int SNyy1 = 23;  // 1/y Newton 1: y (2 - m y)
-  localparam int ST2n  = 24;  // exp_neg t^2
-  localparam int SMyy2 = 25;  // 1/y Newton 2: m y
-  localparam int STsn  = 26;  // exp_neg t / 6
-  localparam int SNyy2 = 27;  // 1/y Newton 2: y (2 - m y)
-  localparam int ST3n  = 28;  // exp_neg t^3 / 6, polynomial
-  localparam int SE2n  = 29;  // exp_neg 2^(k/64) polynomial
-  localparam int SY2   = 30;  // series y^2;  exp(-y) = 2^f >> s (shift);  1/y on its denormaliser
-  localparam int SY3   = 31;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-  localparam int ST2   = 32;  // series y^2 / 6 (exact)
-  localparam int ST3   = 33;  // series y^3 / 24 (exact)
-  localparam int SG    = 34;  // g = series or (1 - exp(-y)) / y
-  localparam int SGam  = 35;  // Gamma = b Ts g -> gamma_o (G_0)
+  localparam int SDnh  = 16;  // 1/h = y 2^q (denormalised, rounded)
+  localparam int SP    = 17;  // coef Ck (exact)
+  localparam int SKl   = 18;  // klim = min(kappa_max, mu / h) -> klim_o
+  localparam int SGn   = 19;  // gain = +-(d/2) Ck -> gain_o
+  localparam int SY    = 20;  // y = coef Ck / V
+  localparam int SZn   = 21;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
+  localparam int SMyy1 = 22;  // 1/y Newton 1: m y
+  localparam int STn   = 23;  // exp_neg t
+  localparam int SNyy1 = 24;  // 1/y Newton 1: y (2 - m y)
+  localparam int ST2n  = 25;  // exp_neg t^2
+  localparam int SMyy2 = 26;  // 1/y Newton 2: m y
+  localparam int STsn  = 27;  // exp_neg t / 6
+  localparam int SNyy2 = 28;  // 1/y Newton 2: y (2 - m y)
+  localparam int ST3n  = 29;  // exp_neg t^3 / 6, polynomial
+  localparam int SE2n  = 30;  // exp_neg 2^(k/64) polynomial
+  localparam int SDny  = 31;  // 1/y = y 2^q (denormalised, rounded)
+  localparam int SY2   = 32;  // series y^2;  exp(-y) = 2^f >> s (shift, no product)
+  localparam int SY3   = 33;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+  localparam int ST2   = 34;  // series y^2 / 6 (exact)
+  localparam int ST3   = 35;  // series y^3 / 24 (exact)
+  localparam int SG    = 36;  // g = series or (1 - exp(-y)) / y
+  localparam int SGam  = 37;  // Gamma = b Ts g -> gamma_o (G_0)
   //   SGam + 1 + 2m      M_m = g G_m -> mc_o (m = 0..H-1)
   //   SGam + 2k          G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
   //   SX0 + 2j           X_{j+1} = Phi X_j -> xs_o (j = 0..H-1, X_0 = x0)
@@ -315,9 +318,20 @@ module tva_setup #(
   // request fields of the running wheel
   logic [FzW-1:0]    fz_w;
   logic [KappaW-1:0] kappa_w;
+  logic [TorqueW-1:0] tprev_w;
   logic              fz_zero;
-  assign fz_w = req_fz_q[wh_q*FzW +: FzW];
-  assign kappa_w = req_kappa_q[wh_q*KappaW +: KappaW];
+  always_comb begin
+    fz_w = req_fz_q[0 +: FzW];
+    kappa_w = req_kappa_q[0 +: KappaW];
+    tprev_w = req_tprev_q[0 +: TorqueW];
+    for (int i = 1; i < Wheels; i++) begin
+      if (wh_q == WIdxW'(i)) begin
+        fz_w = req_fz_q[i*FzW +: FzW];
+        kappa_w = req_kappa_q[i*KappaW +: KappaW];
+        tprev_w = req_tprev_q[i*TorqueW +: TorqueW];
+      end
+    end
+  end
   assign fz_zero = fz_w == '0;
 
   // ---------------------------------------------------------------- the product engine
@@ -344,10 +358,11 @@ module tva_setup #(
   assign unused_ep = ^ep;  // each step reads its own low bits
 
   // ---------------------------------------------------------------- once per request
-  // Tt clamp and status, t_prev clamp, x0 (= kappa), Mz_ref in kNm: written at edge 2 (PNv).
+  // Tt clamp and status, x0 (= kappa), Mz_ref in kNm: written at edge 2 (PNv); the t_prev clamp
+  // of each wheel at its step SDfz.
   logic [TotalW-1:0]         ttc_d;
   logic [StatusW-1:0]        status_d;
-  logic [Wheels*TorqueW-1:0] tprev_d;
+  logic [TorqueW-1:0]        tprev_d;  // the running wheel's (written at its step SDfz)
   localparam int MzPW = MzRefW + tva_cfg_pkg::InvScaleW;
   localparam int MzPF = tva_cfg_pkg::MzRefF + tva_cfg_pkg::InvScaleF;
   logic [MzW-1:0] mzr_d;
@@ -364,13 +379,8 @@ module tva_setup #(
     end
   end
 
-  for (genvar i = 0; i < Wheels; i++) begin : g_req_wheel
-    logic signed [TorqueW-1:0] tp;
-    assign tp = signed'(req_tprev_q[i*TorqueW +: TorqueW]);
-    assign tprev_d[i*TorqueW +: TorqueW] =
-        (tp > signed'(TeMax)) ? TeMax
-      : ((tp < -signed'(TeMax)) ? TorqueW'(-signed'(TeMax)) : TorqueW'(tp));
-  end
+  assign tprev_d = (signed'(tprev_w) > signed'(TeMax)) ? TeMax
+                 : ((signed'(tprev_w) < -signed'(TeMax)) ? TorqueW'(-signed'(TeMax)) : tprev_w);
 
   tva_fx_quant #(.InW(MzPW), .InF(MzPF), .InS(1'b1), .OutW(MzW), .OutF(tva_cfg_pkg::MzF), .OutS(1'b1), .Round(1), .Sat(1'b1))
     u_mzr_q (.a_i(ep[MzPW-1:0]), .y_o(mzr_d));
@@ -379,7 +389,6 @@ module tva_setup #(
     if (pon_q[PNv]) begin
       ttc_o <= ttc_d;
       status_o <= status_d;
-      tprev_o <= tprev_d;
       x0_o <= req_kappa_q;
       mzr_o <= mzr_d;
     end
@@ -394,7 +403,7 @@ module tva_setup #(
   // gives that format's q and mantissa reciprocal (as tva_fx_recip_core); the normalising step
   // writes m, {x == 0, q} and the seed y0; each Newton step is two engine steps (m y into
   // RecipCorr, AC_RND / AC_SAT, corr = 2 - m y clamped at 0; y corr into RecipNr, AC_RND /
-  // AC_SAT); one denormaliser per format (tva_fx_recip_denorm, registered) reads y and q.
+  // AC_SAT); a denormalising step per format (below) reads y and q.
   localparam int RecCoreW = (SpeedW > HW) ? ((SpeedW > YW) ? SpeedW : YW) : ((HW > YW) ? HW : YW);
   localparam int RecQW = $clog2(RecCoreW);
   localparam int RecQzW = RecQW + 1;
@@ -439,10 +448,12 @@ module tva_setup #(
   logic [PyW-1:0]  py;
   logic [PyRW-1:0] py_r;
   assign pm = ep[PmW-1:0];
-  assign pm_r = PmRW'(({1'b0, pm} + ((PmW + 1)'(1) << (DMy - 1))) >> DMy);
-  assign my = (pm_r > PmRW'({CoW{1'b1}})) ? '1 : CoW'(pm_r);
+  // (rounding: floor(v 2^-D) + bit D-1 of v, an adder of the kept bits only; saturation: any bit
+  // above the type's width)
+  assign pm_r = PmRW'(pm[PmW-1:DMy]) + PmRW'(pm[DMy-1]);
+  assign my = (|pm_r[PmRW-1:CoW]) ? '1 : pm_r[CoW-1:0];
   assign py = ep[PyW-1:0];
-  assign py_r = PyRW'(({1'b0, py} + ((PyW + 1)'(1) << (CoF - 1))) >> CoF);
+  assign py_r = PyRW'(py[PyW-1:CoF]) + PyRW'(py[CoF-1]);
   always_ff @(posedge clk_i) begin
     if (rec_norm) begin
       rm_q <= rm_d;
@@ -450,31 +461,47 @@ module tva_setup #(
       ry_q <= NrW'(seed) << (NrF - SdF);  // RecipSeed -> RecipNr: exact
     end
     if (rec_my) corr_q <= (my > Two) ? '0 : Two - my;
-    if (rec_ny) ry_q <= (py_r > PyRW'({NrW{1'b1}})) ? '1 : NrW'(py_r);
+    if (rec_ny) ry_q <= (|py_r[PyRW-1:NrW]) ? '1 : py_r[NrW-1:0];
   end
-  // denormalisers: each output follows y and q one clock later (valid from two clocks after the
-  // last Newton step until the next normalising step of the shared registers)
-  logic [InvSpeedW-1:0] inv_v_w, inv_v;
-  logic [InvHW-1:0]     inv_h;
-  logic [InvYW-1:0]     inv_y;
-  tva_fx_recip_denorm #(.InW(SpeedW), .InF(tva_cfg_pkg::SpeedF), .OutW(InvSpeedW), .OutF(InvSpeedF), .CoreQzW(RecQzW))
-    u_recip_v (.clk_i(clk_i), .y_i(ry_q), .qz_i(rqz_q), .y_o(inv_v_w));
-  tva_fx_recip_denorm #(.InW(HW), .InF(HF), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF), .CoreQzW(RecQzW))
-    u_recip_h (.clk_i(clk_i), .y_i(ry_q), .qz_i(rqz_q), .y_o(inv_h));
-  tva_fx_recip_denorm #(.InW(YW), .InF(YF), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF), .CoreQzW(RecQzW))
-    u_recip_y (.clk_i(clk_i), .y_i(ry_q), .qz_i(rqz_q), .y_o(inv_y));
+  // Denormalisation (PDnv, SDnh, SDny): 1/x = y 2^(F-p) = (y << q) 2^-(NrF + I - 1); the engine
+  // forms y << q exactly as y x 2^q (q < the format's width, so it fits NrW + InW - 1 bits), and
+  // the format's narrowing rounds it (AC_RND) into Out and clamps it (AC_SAT); x = 0 -> all ones
+  // (as tva_fx_recip_denorm).
+  logic                rec_zero;
+  logic [RecCoreW-1:0] rec_pow;  // 2^q
+  assign rec_zero = rqz_q[RecQzW-1];
+  assign rec_pow = RecCoreW'(1) << rqz_q[RecQW-1:0];
+  localparam int BigVW = NrW + SpeedW - 1;
+  localparam int BigVF = NrF + (SpeedW - tva_cfg_pkg::SpeedF) - 1;
+  localparam int BigHW = NrW + HW - 1;
+  localparam int BigHF = NrF + (HW - HF) - 1;
+  localparam int BigYW = NrW + YW - 1;
+  localparam int BigYF = NrF + (YW - YF) - 1;
+  logic [InvSpeedW-1:0] inv_v_d, inv_v;
+  logic [InvHW-1:0]     inv_h_d, inv_h;
+  logic [InvYW-1:0]     inv_y_d, inv_y;
+  tva_fx_quant #(.InW(BigVW), .InF(BigVF), .InS(1'b0), .OutW(InvSpeedW), .OutF(InvSpeedF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_inv_v_q (.a_i(ep[BigVW-1:0]), .y_o(inv_v_d));
+  tva_fx_quant #(.InW(BigHW), .InF(BigHF), .InS(1'b0), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_inv_h_q (.a_i(ep[BigHW-1:0]), .y_o(inv_h_d));
+  tva_fx_quant #(.InW(BigYW), .InF(BigYF), .InS(1'b0), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF), .OutS(1'b0), .Round(1), .Sat(1'b1))
+    u_inv_y_q (.a_i(ep[BigYW-1:0]), .y_o(inv_y_d));
+  logic rec_dn;
+  assign rec_dn = pon_q[PDnv] || on_q[SDnh] || on_q[SDny];
+  always_ff @(posedge clk_i) begin
+    if (pon_q[PDnv]) inv_v <= rec_zero ? '1 : inv_v_d;
+    if (on_q[SDnh]) inv_h <= rec_zero ? '1 : inv_h_d;
+    if (on_q[SDny]) inv_y <= rec_zero ? '1 : inv_y_d;
+  end
 
-  // b Ts = BTsCoef / V and 1/V held (PBts)
+  // b Ts = BTsCoef / V
   localparam int BtsPW = tva_cfg_pkg::BTsCoefW + InvSpeedW;
   localparam int BtsPF = tva_cfg_pkg::BTsCoefF + InvSpeedF;
   logic [BTsW-1:0] bts_d, bts_q;
   tva_fx_quant #(.InW(BtsPW), .InF(BtsPF), .InS(1'b0), .OutW(BTsW), .OutF(tva_cfg_pkg::BTsF), .OutS(1'b0), .Round(1), .Sat(1'b1))
     u_bts_q (.a_i(ep[BtsPW-1:0]), .y_o(bts_d));
   always_ff @(posedge clk_i) begin
-    if (pon_q[PBts]) begin
-      inv_v <= inv_v_w;
-      bts_q <= bts_d;
-    end
+    if (pon_q[PBts]) bts_q <= bts_d;
     if (last) inv_v_o <= inv_v;
   end
 
@@ -540,7 +567,9 @@ module tva_setup #(
   logic [PWs-ZWs:0]      zrs_hi;
   logic [ZWs-1:0]        zs;
   assign zps = PWs'(signed'(ep[PWs-2:0]));
-  assign zrs = (zps + signed'(PWs'(1) << (DZs - 1))) >>> DZs;
+  logic signed [PWs-DZs-1:0] zrs_n;  // the kept bits, rounded (zps has a headroom bit)
+  assign zrs_n = signed'(zps[PWs-1:DZs]) + signed'((PWs - DZs)'(zps[DZs-1]));
+  assign zrs = PWs'(zrs_n);
   assign zrs_hi = zrs[PWs-1:ZWs-1];
   assign zs = (&zrs_hi || ~|zrs_hi) ? zrs[ZWs-1:0]
             : (zrs[PWs-1] ? {1'b1, {(ZWs-1){1'b0}}} : {1'b0, {(ZWs-1){1'b1}}});
@@ -550,7 +579,9 @@ module tva_setup #(
   logic [ZWn-1:0]      nzn;
   logic [ZIn-1:0]      sn_d;
   assign npn = -signed'({1'b0, ep[PWn-1:0]});
-  assign nrn = (npn + signed'((PWn + 1)'(1) << (DZn - 1))) >>> DZn;
+  logic signed [PWn-DZn:0] nrn_n;  // the kept bits, rounded (npn <= 0 has a headroom bit)
+  assign nrn_n = signed'(npn[PWn:DZn]) + signed'((PWn - DZn + 1)'(npn[DZn-1]));
+  assign nrn = (PWn + 1)'(nrn_n);
   assign nrn_hi = nrn[PWn:ZWn-1];
   assign nzn = (&nrn_hi || ~|nrn_hi) ? nrn[ZWn-1:0]
              : (nrn[PWn] ? {1'b1, {(ZWn-1){1'b0}}} : {1'b0, {(ZWn-1){1'b1}}});
@@ -562,14 +593,15 @@ module tva_setup #(
   logic [PSumW-1:0] psum;
   logic [PolyW-1:0] poly_d;
   logic [E2W-1:0]   e2_d;
-  assign t_d = TW'(({1'b0, ep[PtW-1:0]} + ((PtW + 1)'(1) << (DT - 1))) >> DT);
-  assign t2_d = T2W'(({1'b0, ep[Pt2W-1:0]} + ((Pt2W + 1)'(1) << (DT2 - 1))) >> DT2);
-  assign t3_d = T3W'(({1'b0, ep[Pt3W-1:0]} + ((Pt3W + 1)'(1) << (DT3 - 1))) >> DT3);
+  // (AC_RND then wrap: floor(v 2^-D) + bit D-1 of v, in the type's width)
+  assign t_d = TW'(ep[PtW-1:DT]) + TW'(ep[DT-1]);
+  assign t2_d = T2W'(ep[Pt2W-1:DT2]) + T2W'(ep[DT2-1]);
+  assign t3_d = T3W'(ep[Pt3W-1:DT3]) + T3W'(ep[DT3-1]);
   // 1 + t + (t2 >> 1) + t3s: ac_fixed '>>' keeps t2's type, so t2's LSB is dropped.
   assign psum = (PSumW'(1) << PSumF) + (PSumW'(et_q) << (PSumF - TF))
               + ((PSumW'(et2_q) >> 1) << (PSumF - T2F)) + (PSumW'(t3_d) << (PSumF - T3F));
-  assign poly_d = PolyW'(({1'b0, psum} + ((PSumW + 1)'(1) << (DPoly - 1))) >> DPoly);
-  assign e2_d = E2W'(({1'b0, ep[PrW-1:0]} + ((PrW + 1)'(1) << (DPr - 1))) >> DPr);
+  assign poly_d = PolyW'(psum[PSumW-1:DPoly]) + PolyW'(psum[DPoly-1]);
+  assign e2_d = E2W'(ep[PrW-1:DPr]) + E2W'(ep[DPr-1]);
   // shift, round, clamp (steps without product)
   logic [WWs-1:0]       ws0, wss;
   logic [ZIs-1:0]       msn;
@@ -578,14 +610,14 @@ module tva_setup #(
   assign ws0 = WWs'(ee2_q) << (WFs - E2F);
   assign msn = ZIs'(0) - esm_q;
   assign wss = esm_q[ZIs-1] ? (ws0 >> msn) : (ws0 << esm_q);
-  assign rs = RWs'(({1'b0, wss} + ((WWs + 1)'(1) << (DOs - 1))) >> DOs);
-  assign es_d = (rs > RWs'({ExpSmallW{1'b1}})) ? '1 : ExpSmallW'(rs);
+  assign rs = RWs'(wss[WWs-1:DOs]) + RWs'(wss[DOs-1]);
+  assign es_d = (|rs[RWs-1:ExpSmallW]) ? '1 : rs[ExpSmallW-1:0];
   logic [WWn-1:0]      wsn;
   logic [RWn-1:0]      rn;
   logic [PhiWideW-1:0] en_d, phiw_q;
   assign wsn = (WWn'(ee2_q) << (WFn - E2F)) >> ens_q;
-  assign rn = RWn'(({1'b0, wsn} + ((WWn + 1)'(1) << (DOn - 1))) >> DOn);
-  assign en_d = enz_q ? '0 : ((rn > RWn'({PhiWideW{1'b1}})) ? '1 : PhiWideW'(rn));
+  assign rn = RWn'(wsn[WWn-1:DOn]) + RWn'(wsn[DOn-1]);
+  assign en_d = enz_q ? '0 : ((|rn[RWn-1:PhiWideW]) ? '1 : rn[PhiWideW-1:0]);
 
   logic exp_t, exp_t2, exp_ts, exp_t3, exp_e2;
   assign exp_t = on_q[STs] || on_q[STn];
@@ -619,7 +651,13 @@ module tva_setup #(
   localparam int DfzSW = DfzPW + 2;
   logic signed [DfzSW-1:0] dfz_s;
   logic [DfzW-1:0]         dfz_d, dfz_q;
-  assign dfz_s = signed'(DfzSW'(ep[DfzPW-1:0])) - (DfzSW'(1) <<< DfzPF);
+  // (the constant and the aligned addends below touch only the bits from their LSB up: the
+  // adders cover those bits, the lower ones pass through)
+  if (DfzPF >= 1 && DfzPF < DfzPW) begin : g_dfz_narrow
+    assign dfz_s = {(DfzSW - DfzPF)'(ep[DfzPW-1:DfzPF]) - (DfzSW - DfzPF)'(1), ep[DfzPF-1:0]};
+  end else begin : g_dfz_wide
+    assign dfz_s = signed'(DfzSW'(ep[DfzPW-1:0])) - (DfzSW'(1) <<< DfzPF);
+  end
   tva_fx_quant #(.InW(DfzSW), .InF(DfzPF), .InS(1'b1), .OutW(DfzW), .OutF(DfzF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_dfz_q (
     .a_i(dfz_s), .y_o(dfz_d));
 
@@ -635,7 +673,11 @@ module tva_setup #(
   logic [LinW-1:0]         lin_d, lin_q;
   tva_fx_quant #(.InW(ArgPW), .InF(ArgPF), .InS(1'b1), .OutW(ExpArgW), .OutF(tva_cfg_pkg::ExpArgF), .OutS(1'b1), .Round(1), .Sat(1'b1))
     u_arg_q (.a_i(ep[ArgPW-1:0]), .y_o(arg_d));
-  assign lin_s = LinSW'(signed'(ep[LinPW-1:0])) + (LinSW'(signed'(Pkx1)) <<< LinAl);
+  if (LinAl >= 1 && LinAl < LinPW) begin : g_lin_narrow
+    assign lin_s = {(LinSW - LinAl)'(signed'(ep[LinPW-1:LinAl])) + (LinSW - LinAl)'(signed'(Pkx1)), ep[LinAl-1:0]};
+  end else begin : g_lin_wide
+    assign lin_s = LinSW'(signed'(ep[LinPW-1:0])) + (LinSW'(signed'(Pkx1)) <<< LinAl);
+  end
   tva_fx_quant #(.InW(LinSW), .InF(LinPF), .InS(1'b1), .OutW(LinW), .OutF(LinF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_lin_q (
     .a_i(lin_s), .y_o(lin_d));
 
@@ -650,7 +692,11 @@ module tva_setup #(
   logic signed [CoefSW-1:0] coef_s;
   logic [CoefW-1:0]         coef_d, coef_q;
   assign k1 = K1W'(signed'(kappa_w)) + (K1W'(1) <<< KappaF);
-  assign coef_s = CoefSW'(signed'(ep[C2PW-1:0])) + (signed'(CoefSW'(ATsC1)) <<< C1Al);
+  if (C1Al >= 1 && C1Al < C2PW) begin : g_coef_narrow
+    assign coef_s = {(CoefSW - C1Al)'(signed'(ep[C2PW-1:C1Al])) + (CoefSW - C1Al)'(ATsC1), ep[C1Al-1:0]};
+  end else begin : g_coef_wide
+    assign coef_s = CoefSW'(signed'(ep[C2PW-1:0])) + (signed'(CoefSW'(ATsC1)) <<< C1Al);
+  end
   tva_fx_quant #(.InW(CoefSW), .InF(C2PF), .InS(1'b1), .OutW(CoefW), .OutF(CoefF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_coef_q (
     .a_i(coef_s), .y_o(coef_d));
 
@@ -683,9 +729,11 @@ module tva_setup #(
   // gain = (d/2) Ck, sign by wheel side
   localparam int GnPW = tva_cfg_pkg::HalfTrackW + CkW;
   localparam int GnPF = tva_cfg_pkg::HalfTrackF + CkF;
-  logic [GainW-1:0] gn_d, gain_q;
+  logic [GainW-1:0] gn_d, gain_d, gain_q;
   tva_fx_quant #(.InW(GnPW), .InF(GnPF), .InS(1'b0), .OutW(GainW), .OutF(tva_cfg_pkg::GainF), .OutS(1'b1), .Round(1), .Sat(1'b1))
     u_gn_q (.a_i(ep[GnPW-1:0]), .y_o(gn_d));
+  // kWheelSide: right wheels +1, left wheels -1 (GainT(-gain) never saturates: gain >= 0)
+  assign gain_d = RightWheels[wh_q] ? gn_d : GainW'(-signed'(gn_d));
 
   // y = (coef Ck) / V
   localparam int YPW = PPW + InvSpeedW;
@@ -805,10 +853,11 @@ module tva_setup #(
     // prologue
     ea = ea | ({EaW{pon_q[PNv]}} & EaW'(InvScale)); eb = eb | ({EbW{pon_q[PNv]}} & EbW'(signed'(req_mzref_q)));
     ea = ea | ({EaW{pon_q[PDd]}} & EaW'(ScaGain)); eb = eb | ({EbW{pon_q[PDd]}} & EbW'(signed'(req_mzref_q)));
-    ea = ea | ({EaW{pon_q[PBts]}} & EaW'(BTsCoef)); eb = eb | ({EbW{pon_q[PBts]}} & EbW'(inv_v_w));
+    ea = ea | ({EaW{pon_q[PBts]}} & EaW'(BTsCoef)); eb = eb | ({EbW{pon_q[PBts]}} & EbW'(inv_v));
     // reciprocal Newton steps (all three formats)
     ea = ea | ({EaW{rec_my}} & EaW'(ry_q)); eb = eb | ({EbW{rec_my}} & EbW'(rm_q));
     ea = ea | ({EaW{rec_ny}} & EaW'(ry_q)); eb = eb | ({EbW{rec_ny}} & EbW'(corr_q));
+    ea = ea | ({EaW{rec_dn}} & EaW'(rec_pow)); eb = eb | ({EbW{rec_dn}} & EbW'(ry_q));
     // exp2_frac (both exps)
     ea = ea | ({EaW{exp_t}} & EaW'(ef_q[LoW-1:0])); eb = eb | ({EbW{exp_t}} & EbW'(Ln2));
     ea = ea | ({EaW{exp_t2}} & EaW'(et_q)); eb = eb | ({EbW{exp_t2}} & EbW'(et_q));
@@ -849,7 +898,7 @@ module tva_setup #(
     if (on_q[SH]) h_q <= h_d;
     if (on_q[SCk]) ck_q <= ck_d;
     if (on_q[SP]) p_q <= ep[PPW-1:0];
-    if (on_q[SGn]) gain_q <= RightWheels[wh_q] ? gn_d : GainW'(-signed'(gn_d));
+    if (on_q[SGn]) gain_q <= gain_d;
     if (on_q[SY]) y_q <= y_d;
     if (on_q[SY3]) phi_q <= phi_d;
     if (on_q[SY2]) y2_q <= y2_d;
@@ -869,10 +918,10 @@ module tva_setup #(
     logic sel;
     assign sel = wh_q == WIdxW'(w);
     always_ff @(posedge clk_i) begin
+      if (sel && on_q[SDfz]) tprev_o[w*TorqueW +: TorqueW] <= tprev_d;
       if (sel && on_q[SCk]) ck_o[w*CkW +: CkW] <= ck_d;
       if (sel && on_q[SGn]) begin
-        // kWheelSide: right wheels +1, left wheels -1 (GainT(-gain) never saturates: gain >= 0)
-        gain_o[w*GainW +: GainW] <= RightWheels[w] ? gn_d : GainW'(-signed'(gn_d));
+              gain_o[w*GainW +: GainW] <= gain_d;
       end
       if (sel && on_q[SKl]) begin
         klim_o[w*KlimW +: KlimW] <= (fz_zero || kl_d >= KappaMax) ? KappaMax : kl_d;

@@ -84,17 +84,20 @@ module tva_setup_sca #(
   assign t_dn = (SumW'(signed'(com_q)) <<< (SumF - ComF)) - (SumW'(signed'(mag)) <<< (SumF - DiffF));
   assign te_sum = SumW'(signed'(TeMax)) <<< (SumF - TorqueF);
 
-  for (genvar i = 0; i < Wheels; i++) begin : g_wheel
-    // Right wheels (+1) go up with D >= 0, left wheels (-1) with D < 0.
-    logic                    up;
-    logic signed [SumW-1:0]  t;
-    logic [TorqueW-1:0]      t_rnd;
-    assign up = RightWheels[i] != neg;
-    assign t = up ? t_up : t_dn;
+  // The two torques common + mag and common - mag, each rounded and clamped once; each wheel
+  // takes one of them (right wheels (+1) go up with D >= 0, left wheels (-1) with D < 0).
+  logic [2*TorqueW-1:0] t_out;  // {down, up}
+  for (genvar u = 0; u < 2; u++) begin : g_dir
+    logic signed [SumW-1:0] t;
+    logic [TorqueW-1:0]     t_rnd;
+    assign t = (u == 0) ? t_up : t_dn;
     tva_fx_quant #(.InW(SumW), .InF(SumF), .InS(1'b1), .OutW(TorqueW), .OutF(TorqueF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_t_q (
       .a_i(t), .y_o(t_rnd));
-    assign sca_d[i*TorqueW +: TorqueW] = (t > te_sum) ? TeMax
+    assign t_out[u*TorqueW +: TorqueW] = (t > te_sum) ? TeMax
                                        : ((t < -te_sum) ? TorqueW'(-signed'(TeMax)) : t_rnd);
+  end
+  for (genvar i = 0; i < Wheels; i++) begin : g_wheel
+    assign sca_d[i*TorqueW +: TorqueW] = (RightWheels[i] != neg) ? t_out[0 +: TorqueW] : t_out[TorqueW +: TorqueW];
   end
 
   always_ff @(posedge clk_i) sca_o <= sca_d;

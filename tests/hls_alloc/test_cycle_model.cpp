@@ -19,14 +19,14 @@ TEST(CycleModel, SolveFitsTheBudget) {
                        (FxConfig::eval_interval * FxConfig::particles + FxConfig::eval_latency) +
                    kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
-  // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 7 prologue
-  // steps, then 35 + 4 H = 47 engine steps per wheel: 1 + 7 + 4 x 47 = 196 cycles (wheel 3's
+  // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 8 prologue
+  // steps, then 37 + 4 H = 49 engine steps per wheel: 1 + 8 + 4 x 49 = 205 cycles (wheel 3's
   // MzX_3 is the last output); the swarm (I + 1)(T P + L) + final = 65 x (3 x 16 + 12) + 2 = 3902.
-  EXPECT_EQ(static_cast<int>(kSetupPrologueSteps.size()), 7);
-  EXPECT_EQ(setup_wheel_steps(), 47);
-  EXPECT_EQ(setup_cycles(), 196);
+  EXPECT_EQ(static_cast<int>(kSetupPrologueSteps.size()), 8);
+  EXPECT_EQ(setup_wheel_steps(), 49);
+  EXPECT_EQ(setup_cycles(), 205);
   EXPECT_EQ(FxConfig::eval_interval, tva::kHorizon);  // one horizon step per clock
-  EXPECT_EQ(c, 4098);
+  EXPECT_EQ(c, 4107);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {
