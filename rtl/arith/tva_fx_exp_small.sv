@@ -20,8 +20,8 @@ module tva_fx_exp_small #(
   parameter int InF  = tva_cfg_pkg::ExpArgF,
   parameter int OutW = tva_cfg_pkg::ExpSmallW,
   parameter int OutF = tva_cfg_pkg::ExpSmallF,
-  // ExtCore = 1: 2^f on a core outside the unit (one tva_fx_exp2_frac shared by two units,
-  // tva_setup): stage 1 sends f and the side word on core_f_o / core_side_o, and 2^f and the side
+  // ExtCore = 1: 2^f on a core outside the unit (one tva_fx_exp2_frac shared by two units):
+  // stage 1 sends f and the side word on core_f_o / core_side_o, and 2^f and the side
   // word come back four clocks later on core_e2_i / core_side_i (the core's latency). ExtCore = 0:
   // the unit's own core; core_* inputs unused (tie them to 0).
   parameter bit ExtCore = 1'b0,

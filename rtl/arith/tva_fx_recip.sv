@@ -5,8 +5,8 @@
 // Initiation interval 1 (a new x_i every clock), latency tva_cfg_pkg::RecipLatency = 7 in the
 // convention of rtl/README.md (x_i sampled at edge k shows at y_o after edge k + 6). No reset:
 // datapath only (rtl/README.md reset policy); the first 6 outputs after power-up are undefined.
-// Built from tva_fx_recip_core (stages 1-6) and tva_fx_recip_denorm (stage 7); tva_setup shares
-// one core among three formats. Stages (registered at the end of each):
+// Built from tva_fx_recip_core (stages 1-6) and tva_fx_recip_denorm (stage 7); a core can serve
+// several input formats (one denormaliser each). Stages (registered at the end of each):
 //   1      normalise: p = leading one of x, q = InW-1-p, m = x << q (m in [1, 2), InW-1 frac bits)
 //   2      seed ROM (tva_fx_recip_seed_rom) at m's 6 bits below the leading one, y0 in RecipNr
 //   3, 4   Newton step 1: my = m y (RecipCorr, AC_RND/AC_SAT), corr = 2 - my (clamped at 0);

@@ -4,7 +4,7 @@
 // One core serves inputs of several formats: an input of fewer bits, left-aligned into InW bits
 // (x << (InW - its width)), gives the same q and the same y (its mantissa gains zero fraction bits
 // only, which the products keep exactly and the roundings drop), so each format needs only its
-// own denormalisation (tva_setup: 1/V, 1/h and 1/y on one core).
+// own denormalisation (tva_setup uses the same left alignment for 1/V, 1/h and 1/y on its engine).
 //
 // Initiation interval 1, x_i sampled at edge k shows at y_o / qz_o after edge k + RecipLatency - 2
 // (RecipLatency - 1 register stages). No reset (datapath).

@@ -25,38 +25,42 @@
 // (hls/alloc/cycle_model.hpp setup_cycles(), same step tables).
 //   prologue (step p written at edge 2 + p)
 //     0       V = max(v, v_min) normalised (leading one, seed ROM); Mz_ref [kNm] = Mz_ref
-//             InvScale; Tt and t_prev clamps, x0
-//     1 .. 4  1/V: two Newton steps (m y, then y (2 - m y))
-//     5       D = Mz_ref ScaGain into the SCA warm start (tva_setup_sca); 1/V denormalised
-//     6       b Ts = BTsCoef / V; 1/V held
+//             InvScale; Tt clamp and status, x0
+//     1 .. 4  1/V: two Newton steps (m y into RecipCorr, corr = 2 - m y; y corr into RecipNr)
+//     5       1/V = y 2^q (the engine shifts: y x 2^q), rounded into InvSpeedT -> held
+//     6       D = Mz_ref ScaGain into the SCA warm start (tva_setup_sca, result one edge later)
+//     7       b Ts = BTsCoef / V
 //   wheel steps (wheel i's step s written at edge 2 + NP + NW i + s)
-//     0       dfz = Fz InvFz0 - 1
+//     0       dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o
 //     1, 2    arg = pkx3 dfz;  lin = pkx1 + pkx2 dfz
 //     3 .. 8  exp_small(arg): z = arg log2 e, t, t^2, t/6, t^3/6 + polynomial, ROM x poly
 //     9       coef = c1 + c2 (kappa + 1);  exp(arg) = 2^f << m (shift, round, clamp)
 //     10      h = lin exp(arg)
 //     11      Ck = Fz h -> ck_o;  h normalised for 1/h
 //     12 .. 15  1/h: two Newton steps
-//     16      coef Ck (exact);  1/h denormalised
-//     17      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
-//     18      gain = +-(d/2) Ck -> gain_o
-//     19      y = coef Ck / V
-//     20      exp_neg: -z = -y log2 e;  y normalised for 1/y
-//     21 .. 29  1/y's Newton steps (21, 23, 25, 27) interleaved with exp_neg's t (22), t^2
-//             (24), t/6 (26), t^3/6 + polynomial (28), ROM x poly (29)
-//     30      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp);  1/y denormalised
-//     31      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-//     32, 33  series y^2 / 6, y^3 / 24 (exact)
-//     34      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
-//     35      Gamma = b Ts g -> gamma_o (G_0)
-//     35 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
-//     35 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
-//     35 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
-//     36 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
-//                   Wheels-1 rounds it -> mzx_o;  NW = 35 + 4H
-// A unit's intermediate values stay in its registers until its next use (the three
-// denormalisers of tva_fx_recip_denorm read the shared y, q registers and are read two clocks
-// after the last Newton step, before the next normalisation).
+//     16      1/h = y 2^q, rounded into InvHT
+//     17      coef Ck (exact)
+//     18      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
+//     19      gain = +-(d/2) Ck -> gain_o
+//     20      y = coef Ck / V
+//     21      exp_neg: -z = -y log2 e;  y normalised for 1/y
+//     22 .. 30  1/y's Newton steps (22, 24, 26, 28) interleaved with exp_neg's t (23), t^2
+//             (25), t/6 (27), t^3/6 + polynomial (29), ROM x poly (30)
+//     31      1/y = y 2^q, rounded into InvYT
+//     32      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp)
+//     33      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+//     34, 35  series y^2 / 6, y^3 / 24 (exact)
+//     36      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
+//     37      Gamma = b Ts g -> gamma_o (G_0)
+//     37 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
+//     37 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
+//     37 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
+//     38 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
+//                   Wheels-1 rounds it -> mzx_o;  NW = 37 + 4H (49), SetupCycles = 1 + 8 + 4 NW
+// A unit's intermediate values stay in their registers until the unit's next use (y and q of
+// the reciprocal until the next normalisation, f, m / s and the 2^f terms of the exp until the
+// next z). Logic per clock: the operand AND-OR, the engine (multipliers and limb adders), one
+// narrowing and a register's enable.
 `default_nettype none
 
 // Port widths are parameters with the package's values as defaults (do not override them):
@@ -357,6 +361,19 @@ module tva_setup #(
   logic unused_ep;
   assign unused_ep = ^ep;  // each step reads its own low bits
 
+  // Shared narrowing (end of the file): the steps marked N in the operand list below drive the
+  // engine with one operand shifted left so that their product's output LSB lands on bit NqR
+  // of ep; one rounding (AC_RND) of ep from bit NqR and one clamp (AC_SAT) to the step's output
+  // width and signedness give nq_out, which the step's register takes (its low bits).
+  localparam int NqOW1 = (MzW > InvSpeedW) ? MzW : InvSpeedW;
+  localparam int NqOW2 = (InvHW > InvYW) ? InvHW : InvYW;
+  localparam int NqOW3 = (CkW > XAccW) ? CkW : XAccW;
+  localparam int NqOW4 = (HW > GRatioW) ? HW : GRatioW;
+  localparam int NqOW5 = (NqOW1 > NqOW2) ? NqOW1 : NqOW2;
+  localparam int NqOW6 = (NqOW3 > NqOW4) ? NqOW3 : NqOW4;
+  localparam int NqOW = (NqOW5 > NqOW6) ? NqOW5 : NqOW6;  // ExpArg, BTs, Klim, Gain, Gamma, Gm, MCoef: 18, 20 (checked)
+  logic [NqOW-1:0] nq_out;
+
   // ---------------------------------------------------------------- once per request
   // Tt clamp and status, x0 (= kappa), Mz_ref in kNm: written at edge 2 (PNv); the t_prev clamp
   // of each wheel at its step SDfz.
@@ -382,8 +399,7 @@ module tva_setup #(
   assign tprev_d = (signed'(tprev_w) > signed'(TeMax)) ? TeMax
                  : ((signed'(tprev_w) < -signed'(TeMax)) ? TorqueW'(-signed'(TeMax)) : tprev_w);
 
-  tva_fx_quant #(.InW(MzPW), .InF(MzPF), .InS(1'b1), .OutW(MzW), .OutF(tva_cfg_pkg::MzF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_mzr_q (.a_i(ep[MzPW-1:0]), .y_o(mzr_d));
+  assign mzr_d = nq_out[MzW-1:0];  // shared narrowing (below)
 
   always_ff @(posedge clk_i) begin
     if (pon_q[PNv]) begin
@@ -480,12 +496,9 @@ module tva_setup #(
   logic [InvSpeedW-1:0] inv_v_d, inv_v;
   logic [InvHW-1:0]     inv_h_d, inv_h;
   logic [InvYW-1:0]     inv_y_d, inv_y;
-  tva_fx_quant #(.InW(BigVW), .InF(BigVF), .InS(1'b0), .OutW(InvSpeedW), .OutF(InvSpeedF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_inv_v_q (.a_i(ep[BigVW-1:0]), .y_o(inv_v_d));
-  tva_fx_quant #(.InW(BigHW), .InF(BigHF), .InS(1'b0), .OutW(InvHW), .OutF(tva_cfg_pkg::InvHF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_inv_h_q (.a_i(ep[BigHW-1:0]), .y_o(inv_h_d));
-  tva_fx_quant #(.InW(BigYW), .InF(BigYF), .InS(1'b0), .OutW(InvYW), .OutF(tva_cfg_pkg::InvYF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_inv_y_q (.a_i(ep[BigYW-1:0]), .y_o(inv_y_d));
+  assign inv_v_d = nq_out[InvSpeedW-1:0];  // shared narrowing (below)
+  assign inv_h_d = nq_out[InvHW-1:0];  // shared narrowing (below)
+  assign inv_y_d = nq_out[InvYW-1:0];  // shared narrowing (below)
   logic rec_dn;
   assign rec_dn = pon_q[PDnv] || on_q[SDnh] || on_q[SDny];
   always_ff @(posedge clk_i) begin
@@ -498,8 +511,7 @@ module tva_setup #(
   localparam int BtsPW = tva_cfg_pkg::BTsCoefW + InvSpeedW;
   localparam int BtsPF = tva_cfg_pkg::BTsCoefF + InvSpeedF;
   logic [BTsW-1:0] bts_d, bts_q;
-  tva_fx_quant #(.InW(BtsPW), .InF(BtsPF), .InS(1'b0), .OutW(BTsW), .OutF(tva_cfg_pkg::BTsF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_bts_q (.a_i(ep[BtsPW-1:0]), .y_o(bts_d));
+  assign bts_d = nq_out[BTsW-1:0];  // shared narrowing (below)
   always_ff @(posedge clk_i) begin
     if (pon_q[PBts]) bts_q <= bts_d;
     if (last) inv_v_o <= inv_v;
@@ -552,7 +564,10 @@ module tva_setup #(
 
   logic [ZF-1:0]  ef_q;        // f of the running exp
   logic [ZIs-1:0] esm_q;       // exp_small: m
-  logic [ZIn-1:0] ens_q;       // exp_neg: s
+  // exp_neg's shift s matters only up to PhiWideF + 1 (beyond, the result is 0: enz_q), so its
+  // register and shifter take SnW bits
+  localparam int SnW = $clog2(PhiWideF + 2);
+  logic [SnW-1:0] ens_q;       // exp_neg: s (when s <= PhiWideF + 1)
   logic           enz_q;       // exp_neg: s > PhiWideF + 1 (result 0)
   logic [TW-1:0]  et_q;
   logic [T2W-1:0] et2_q;
@@ -632,7 +647,7 @@ module tva_setup #(
     end
     if (on_q[SZn]) begin
       ef_q <= nzn[ZF-1:0];
-      ens_q <= sn_d;
+      ens_q <= sn_d[SnW-1:0];
       enz_q <= 32'(sn_d) > PhiWideF + 1;
     end
     if (exp_t) et_q <= t_d;
@@ -671,8 +686,7 @@ module tva_setup #(
   logic [ExpArgW-1:0]      arg_d, arg_q;
   logic signed [LinSW-1:0] lin_s;
   logic [LinW-1:0]         lin_d, lin_q;
-  tva_fx_quant #(.InW(ArgPW), .InF(ArgPF), .InS(1'b1), .OutW(ExpArgW), .OutF(tva_cfg_pkg::ExpArgF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_arg_q (.a_i(ep[ArgPW-1:0]), .y_o(arg_d));
+  assign arg_d = nq_out[ExpArgW-1:0];  // shared narrowing (below)
   if (LinAl >= 1 && LinAl < LinPW) begin : g_lin_narrow
     assign lin_s = {(LinSW - LinAl)'(signed'(ep[LinPW-1:LinAl])) + (LinSW - LinAl)'(signed'(Pkx1)), ep[LinAl-1:0]};
   end else begin : g_lin_wide
@@ -704,15 +718,13 @@ module tva_setup #(
   localparam int HPW = LinW + ExpSmallW;
   localparam int HPF = LinF + tva_cfg_pkg::ExpSmallF;
   logic [HW-1:0] h_d;
-  tva_fx_quant #(.InW(HPW), .InF(HPF), .InS(1'b0), .OutW(HW), .OutF(HF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_h_q (
-    .a_i(ep[HPW-1:0]), .y_o(h_d));
+  assign h_d = nq_out[HW-1:0];  // shared narrowing (below)
 
   // Ck = Fz h
   localparam int CkPW = FzW + HW;
   localparam int CkPF = FzF + HF;
   logic [CkW-1:0] ck_d, ck_q;
-  tva_fx_quant #(.InW(CkPW), .InF(CkPF), .InS(1'b0), .OutW(CkW), .OutF(CkF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_ck_q (
-    .a_i(ep[CkPW-1:0]), .y_o(ck_d));
+  assign ck_d = nq_out[CkW-1:0];  // shared narrowing (below)
 
   // coef Ck (exact)
   localparam int PPW = CoefW + CkW;
@@ -723,15 +735,13 @@ module tva_setup #(
   localparam int KlPW = MuW + InvHW;
   localparam int KlPF = tva_cfg_pkg::MuF + tva_cfg_pkg::InvHF;
   logic [KlimW-1:0] kl_d;
-  tva_fx_quant #(.InW(KlPW), .InF(KlPF), .InS(1'b0), .OutW(KlimW), .OutF(tva_cfg_pkg::KlimF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_kl_q (.a_i(ep[KlPW-1:0]), .y_o(kl_d));
+  assign kl_d = nq_out[KlimW-1:0];  // shared narrowing (below)
 
   // gain = (d/2) Ck, sign by wheel side
   localparam int GnPW = tva_cfg_pkg::HalfTrackW + CkW;
   localparam int GnPF = tva_cfg_pkg::HalfTrackF + CkF;
   logic [GainW-1:0] gn_d, gain_d, gain_q;
-  tva_fx_quant #(.InW(GnPW), .InF(GnPF), .InS(1'b0), .OutW(GainW), .OutF(tva_cfg_pkg::GainF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_gn_q (.a_i(ep[GnPW-1:0]), .y_o(gn_d));
+  assign gn_d = nq_out[GainW-1:0];  // shared narrowing (below)
   // kWheelSide: right wheels +1, left wheels -1 (GainT(-gain) never saturates: gain >= 0)
   assign gain_d = RightWheels[wh_q] ? gn_d : GainW'(-signed'(gn_d));
 
@@ -786,15 +796,13 @@ module tva_setup #(
   tva_fx_quant #(.InW(SerSW), .InF(SerF), .InS(1'b1), .OutW(GRatioW), .OutF(GRatioF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_gs_q (
     .a_i(ser_s), .y_o(gs_d));
   assign omp = (OmpW'(1) <<< PhiWideF) - signed'(OmpW'(phiw_q));
-  tva_fx_quant #(.InW(GrPW), .InF(GrPF), .InS(1'b1), .OutW(GRatioW), .OutF(GRatioF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_gr_q (
-    .a_i(ep[GrPW-1:0]), .y_o(gr_d));
+  assign gr_d = nq_out[GRatioW-1:0];  // shared narrowing (below)
 
   // Gamma = b Ts g
   localparam int GmPW = BTsW + GRatioW;
   localparam int GmPF = tva_cfg_pkg::BTsF + GRatioF;
   logic [GammaW-1:0] gamma_d;
-  tva_fx_quant #(.InW(GmPW), .InF(GmPF), .InS(1'b0), .OutW(GammaW), .OutF(tva_cfg_pkg::GammaF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_gm_q (.a_i(ep[GmPW-1:0]), .y_o(gamma_d));
+  assign gamma_d = nq_out[GammaW-1:0];  // shared narrowing (below)
 
   // ---------------------------------------------------------------- response form
   // G_k = GmT(Phi G_{k-1}) (F = PhiF + GmF, GmT = GammaT); M_m = MCoefT(g G_m) (F = GainF + GmF,
@@ -822,14 +830,11 @@ module tva_setup #(
     end
   end
   assign st_x0 = on_q[SX0];
-  tva_fx_quant #(.InW(GkPW), .InF(PhiF + GmF), .InS(1'b0), .OutW(GmW), .OutF(GmF), .OutS(1'b0), .Round(1), .Sat(1'b1))
-    u_gk_q (.a_i(ep[GkPW-1:0]), .y_o(gk_d));
-  tva_fx_quant #(.InW(MmPW), .InF(GainF + GmF), .InS(1'b1), .OutW(MCoefW), .OutF(MCoefF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_mm_q (.a_i(ep[MmPW-1:0]), .y_o(mm_d));
+  assign gk_d = nq_out[GmW-1:0];  // shared narrowing (below)
+  assign mm_d = nq_out[MCoefW-1:0];  // shared narrowing (below)
   tva_fx_quant #(.InW(KappaW), .InF(KappaF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
     u_xs0_q (.a_i(kappa_w), .y_o(xs0));
-  tva_fx_quant #(.InW(XjPW), .InF(PhiF + XAccF), .InS(1'b1), .OutW(XAccW), .OutF(XAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
-    u_xj_q (.a_i(ep[XjPW-1:0]), .y_o(xj_d));
+  assign xj_d = nq_out[XAccW-1:0];  // shared narrowing (below)
   // MzX sums: entry j accumulates at SX0 + 2j + 1 (wheel 0 starts it)
   logic [MzXSumW-1:0] gx_sum;
   logic [MzAccW-1:0]  mzx_d;
@@ -845,19 +850,142 @@ module tva_setup #(
   tva_fx_quant #(.InW(MzXSumW), .InF(MzXSumF), .InS(1'b1), .OutW(MzAccW), .OutF(MzAccF), .OutS(1'b1), .Round(1), .Sat(1'b1))
     u_mzx_q (.a_i(gx_sum), .y_o(mzx_d));
 
+  // ---------------------------------------------------------------- shared narrowing
+  // Steps N: (select, output LSB of the exact product D = InF - OutF, output width, signed).
+  // R = the largest D; each step's operand is shifted left by R - D (Sh*), so that
+  // floor(product 2^-D) and the rounding bit are ep's bits from R and bit R - 1.
+  localparam int DMzr = MzPF - tva_cfg_pkg::MzF;
+  localparam int DInvV = BigVF - InvSpeedF;
+  localparam int DInvH = BigHF - tva_cfg_pkg::InvHF;
+  localparam int DInvY = BigYF - tva_cfg_pkg::InvYF;
+  localparam int DBts = BtsPF - tva_cfg_pkg::BTsF;
+  localparam int DArg = ArgPF - tva_cfg_pkg::ExpArgF;
+  localparam int DH = HPF - HF;
+  localparam int DCk = CkPF - CkF;
+  localparam int DKl = KlPF - tva_cfg_pkg::KlimF;
+  localparam int DGn = GnPF - GainF;
+  localparam int DGr = GrPF - GRatioF;
+  localparam int DGam = GmPF - tva_cfg_pkg::GammaF;
+  localparam int DGk = PhiF;                    // (PhiF + GmF) - GmF
+  localparam int DMm = GainF + GmF - MCoefF;
+  localparam int DXj = PhiF;                    // (PhiF + XAccF) - XAccF
+  localparam int NqR1 = (DMzr > DInvV) ? DMzr : DInvV;
+  localparam int NqR2 = (DInvH > DInvY) ? DInvH : DInvY;
+  localparam int NqR3 = (DBts > DArg) ? DBts : DArg;
+  localparam int NqR4 = (DH > DCk) ? DH : DCk;
+  localparam int NqR5 = (DKl > DGn) ? DKl : DGn;
+  localparam int NqR6 = (DGr > DGam) ? DGr : DGam;
+  localparam int NqR7 = (DGk > DMm) ? DGk : DMm;
+  localparam int NqR8 = (NqR1 > NqR2) ? NqR1 : NqR2;
+  localparam int NqR9 = (NqR3 > NqR4) ? NqR3 : NqR4;
+  localparam int NqR10 = (NqR5 > NqR6) ? NqR5 : NqR6;
+  localparam int NqR11 = (NqR7 > DXj) ? NqR7 : DXj;
+  localparam int NqR12 = (NqR8 > NqR9) ? NqR8 : NqR9;
+  localparam int NqR13 = (NqR10 > NqR11) ? NqR10 : NqR11;
+  localparam int NqR = (NqR12 > NqR13) ? NqR12 : NqR13;
+  localparam int ShMzr = NqR - DMzr, ShInvV = NqR - DInvV, ShInvH = NqR - DInvH, ShInvY = NqR - DInvY;
+  localparam int ShBts = NqR - DBts, ShArg = NqR - DArg, ShH = NqR - DH, ShCk = NqR - DCk;
+  localparam int ShKl = NqR - DKl, ShGn = NqR - DGn, ShGr = NqR - DGr, ShGam = NqR - DGam;
+  localparam int ShGk = NqR - DGk, ShMm = NqR - DMm, ShXj = NqR - DXj;
+  // every shifted operand must fit its engine operand (unsigned ones below the sign bit)
+  if (DMzr < 1 || DInvV < 1 || DInvH < 1 || DInvY < 1 || DBts < 1 || DArg < 1 || DH < 1 || DCk < 1
+      || DKl < 1 || DGn < 1 || DGr < 1 || DGam < 1 || DGk < 1 || DMm < 1 || DXj < 1
+      || MzRefW + ShMzr > EbW || NrW + ShInvV >= EbW || NrW + ShInvH >= EbW || NrW + ShInvY >= EbW
+      || tva_cfg_pkg::BTsCoefW + ShBts >= EaW || tva_cfg_pkg::Pkx3W + ShArg > EaW || LinW + ShH >= EaW
+      || FzW + ShCk >= EaW || MuW + ShKl >= EaW || tva_cfg_pkg::HalfTrackW + ShGn >= EaW
+      || OmpW + ShGr > EaW || BTsW + ShGam >= EaW || PhiW + ShGk >= EaW || GmW + ShMm >= EbW
+      || PhiW + ShXj >= EaW || NqOW < ExpArgW || NqOW < GainW || NqOW < BTsW || NqOW < KlimW
+      || NqOW < GammaW || NqOW < GmW || NqOW < MCoefW) begin : g_check_shared_narrowing
+    $error("tva_setup: a shared-narrowing step does not fit the engine's operands");
+  end
+  // the shifted products' widths (one more bit: a sign for the unsigned ones): ep's bits up to
+  // NqTop hold them all; one more bit for the rounding increment
+  localparam int NqT1 = (MzPW + ShMzr > BigVW + ShInvV) ? MzPW + ShMzr : BigVW + ShInvV;
+  localparam int NqT2 = (BigHW + ShInvH > BigYW + ShInvY) ? BigHW + ShInvH : BigYW + ShInvY;
+  localparam int NqT3 = (BtsPW + ShBts > ArgPW + ShArg) ? BtsPW + ShBts : ArgPW + ShArg;
+  localparam int NqT4 = (HPW + ShH > CkPW + ShCk) ? HPW + ShH : CkPW + ShCk;
+  localparam int NqT5 = (KlPW + ShKl > GnPW + ShGn) ? KlPW + ShKl : GnPW + ShGn;
+  localparam int NqT6 = (GrPW + ShGr > GmPW + ShGam) ? GrPW + ShGr : GmPW + ShGam;
+  localparam int NqT7 = (GkPW + ShGk > MmPW + ShMm) ? GkPW + ShGk : MmPW + ShMm;
+  localparam int NqT8 = (NqT1 > NqT2) ? NqT1 : NqT2;
+  localparam int NqT9 = (NqT3 > NqT4) ? NqT3 : NqT4;
+  localparam int NqT10 = (NqT5 > NqT6) ? NqT5 : NqT6;
+  localparam int NqT11 = (NqT7 > XjPW + ShXj) ? NqT7 : XjPW + ShXj;
+  localparam int NqT12 = (NqT8 > NqT9) ? NqT8 : NqT9;
+  localparam int NqT13 = (NqT10 > NqT11) ? NqT10 : NqT11;
+  localparam int NqTop = ((NqT12 > NqT13) ? NqT12 : NqT13) + 1;
+  localparam int NqW = NqTop - NqR + 1;
+  if (NqTop > EpW || NqW - 2 < NqOW) begin : g_check_nq_width
+    $error("tva_setup: shared narrowing wider than the engine's product");
+  end
+  logic signed [NqW-1:0] nq_r;
+  assign nq_r = NqW'(signed'(ep[NqTop-1:NqR])) + NqW'(ep[NqR-1]);  // AC_RND
+  // AC_SAT: in range when the bits from TopLo (OutW - 1 signed, OutW unsigned) up repeat the sign
+  // and, unsigned, the sign is 0 (as tva_fx_quant); mask marks the bits from TopLo up.
+  logic n_mzr, n_inv_v, n_inv_h, n_inv_y, n_bts, n_arg, n_h, n_ck, n_kl, n_gn, n_gr, n_gam;
+  assign n_mzr = pon_q[PNv];
+  assign n_inv_v = pon_q[PDnv];
+  assign n_inv_h = on_q[SDnh];
+  assign n_inv_y = on_q[SDny];
+  assign n_bts = pon_q[PBts];
+  assign n_arg = on_q[SArg];
+  assign n_h = on_q[SH];
+  assign n_ck = on_q[SCk];
+  assign n_kl = on_q[SKl];
+  assign n_gn = on_q[SGn];
+  assign n_gr = on_q[SG];
+  assign n_gam = on_q[SGam];
+  logic [NqW-1:0]  nq_mask;
+  logic [NqOW-1:0] nq_max, nq_min;
+  logic            nq_s;
+  always_comb begin
+    nq_mask = '0;
+    nq_max = '0;
+    nq_min = '0;
+    nq_s = 1'b0;
+    // signed outputs: MzT, ExpArgT, GainT, MCoefT, XAccT
+    if (n_mzr) begin nq_mask = nq_mask | ('1 << (MzW - 1)); nq_max = nq_max | NqOW'({(MzW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (MzW - 1)); nq_s = 1'b1; end
+    if (n_arg) begin nq_mask = nq_mask | ('1 << (ExpArgW - 1)); nq_max = nq_max | NqOW'({(ExpArgW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (ExpArgW - 1)); nq_s = 1'b1; end
+    if (n_gn) begin nq_mask = nq_mask | ('1 << (GainW - 1)); nq_max = nq_max | NqOW'({(GainW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (GainW - 1)); nq_s = 1'b1; end
+    if (st_mm) begin nq_mask = nq_mask | ('1 << (MCoefW - 1)); nq_max = nq_max | NqOW'({(MCoefW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (MCoefW - 1)); nq_s = 1'b1; end
+    if (st_xj) begin nq_mask = nq_mask | ('1 << (XAccW - 1)); nq_max = nq_max | NqOW'({(XAccW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (XAccW - 1)); nq_s = 1'b1; end
+    // unsigned outputs: the minimum is 0
+    if (n_inv_v) begin nq_mask = nq_mask | ('1 << InvSpeedW); nq_max = nq_max | NqOW'({InvSpeedW{1'b1}}); end
+    if (n_inv_h) begin nq_mask = nq_mask | ('1 << InvHW); nq_max = nq_max | NqOW'({InvHW{1'b1}}); end
+    if (n_inv_y) begin nq_mask = nq_mask | ('1 << InvYW); nq_max = nq_max | NqOW'({InvYW{1'b1}}); end
+    if (n_bts) begin nq_mask = nq_mask | ('1 << BTsW); nq_max = nq_max | NqOW'({BTsW{1'b1}}); end
+    if (n_h) begin nq_mask = nq_mask | ('1 << HW); nq_max = nq_max | NqOW'({HW{1'b1}}); end
+    if (n_ck) begin nq_mask = nq_mask | ('1 << CkW); nq_max = nq_max | NqOW'({CkW{1'b1}}); end
+    if (n_kl) begin nq_mask = nq_mask | ('1 << KlimW); nq_max = nq_max | NqOW'({KlimW{1'b1}}); end
+    if (n_gr) begin nq_mask = nq_mask | ('1 << GRatioW); nq_max = nq_max | NqOW'({GRatioW{1'b1}}); end
+    if (n_gam) begin nq_mask = nq_mask | ('1 << GammaW); nq_max = nq_max | NqOW'({GammaW{1'b1}}); end
+    if (st_gk) begin nq_mask = nq_mask | ('1 << GmW); nq_max = nq_max | NqOW'({GmW{1'b1}}); end
+  end
+  logic nq_neg, nq_any, nq_all;
+  assign nq_neg = nq_r[NqW-1];
+  assign nq_any = |(nq_r[NqW-2:0] & nq_mask[NqW-2:0]);
+  assign nq_all = &(nq_r[NqW-2:0] | ~nq_mask[NqW-2:0]);
+  assign nq_out = (!nq_neg && nq_any) ? nq_max
+                : ((nq_neg && (!nq_s || !nq_all)) ? nq_min : nq_r[NqOW-1:0]);
+  logic unused_nq_mask;
+  assign unused_nq_mask = nq_mask[NqW-1];
+
   // ---------------------------------------------------------------- the engine's operands
   // One step at a time (one-hot on_q / pon_q): an AND-OR of each step's operands.
   always_comb begin
     ea = '0;
     eb = '0;
     // prologue
-    ea = ea | ({EaW{pon_q[PNv]}} & EaW'(InvScale)); eb = eb | ({EbW{pon_q[PNv]}} & EbW'(signed'(req_mzref_q)));
+    ea = ea | ({EaW{pon_q[PNv]}} & EaW'(InvScale)); eb = eb | ({EbW{pon_q[PNv]}} & (EbW'(signed'(req_mzref_q)) << ShMzr));  // N
     ea = ea | ({EaW{pon_q[PDd]}} & EaW'(ScaGain)); eb = eb | ({EbW{pon_q[PDd]}} & EbW'(signed'(req_mzref_q)));
-    ea = ea | ({EaW{pon_q[PBts]}} & EaW'(BTsCoef)); eb = eb | ({EbW{pon_q[PBts]}} & EbW'(inv_v));
+    ea = ea | ({EaW{pon_q[PBts]}} & (EaW'(BTsCoef) << ShBts));  // N
+    eb = eb | ({EbW{pon_q[PBts]}} & EbW'(inv_v));
     // reciprocal Newton steps (all three formats)
     ea = ea | ({EaW{rec_my}} & EaW'(ry_q)); eb = eb | ({EbW{rec_my}} & EbW'(rm_q));
     ea = ea | ({EaW{rec_ny}} & EaW'(ry_q)); eb = eb | ({EbW{rec_ny}} & EbW'(corr_q));
-    ea = ea | ({EaW{rec_dn}} & EaW'(rec_pow)); eb = eb | ({EbW{rec_dn}} & EbW'(ry_q));
+    ea = ea | ({EaW{rec_dn}} & EaW'(rec_pow));  // N (the shift by format on y)
+    eb = eb | ({EbW{n_inv_v}} & (EbW'(ry_q) << ShInvV)) | ({EbW{n_inv_h}} & (EbW'(ry_q) << ShInvH))
+            | ({EbW{n_inv_y}} & (EbW'(ry_q) << ShInvY));
     // exp2_frac (both exps)
     ea = ea | ({EaW{exp_t}} & EaW'(ef_q[LoW-1:0])); eb = eb | ({EbW{exp_t}} & EbW'(Ln2));
     ea = ea | ({EaW{exp_t2}} & EaW'(et_q)); eb = eb | ({EbW{exp_t2}} & EbW'(et_q));
@@ -866,26 +994,35 @@ module tva_setup #(
     ea = ea | ({EaW{exp_e2}} & EaW'(rom)); eb = eb | ({EbW{exp_e2}} & EbW'(epoly_q));
     // wheel steps
     ea = ea | ({EaW{on_q[SDfz]}} & EaW'(InvFz0)); eb = eb | ({EbW{on_q[SDfz]}} & EbW'(fz_w));
-    ea = ea | ({EaW{on_q[SArg]}} & EaW'(signed'(Pkx3))); eb = eb | ({EbW{on_q[SArg]}} & EbW'(signed'(dfz_q)));
+    ea = ea | ({EaW{on_q[SArg]}} & (EaW'(signed'(Pkx3)) << ShArg));  // N
+    eb = eb | ({EbW{on_q[SArg]}} & EbW'(signed'(dfz_q)));
     ea = ea | ({EaW{on_q[SLin]}} & EaW'(signed'(Pkx2))); eb = eb | ({EbW{on_q[SLin]}} & EbW'(signed'(dfz_q)));
     ea = ea | ({EaW{on_q[SZs]}} & EaW'(signed'(arg_q))); eb = eb | ({EbW{on_q[SZs]}} & EbW'(Log2e));
     ea = ea | ({EaW{on_q[SCoef]}} & EaW'(ATsC2)); eb = eb | ({EbW{on_q[SCoef]}} & EbW'(signed'(k1)));
-    ea = ea | ({EaW{on_q[SH]}} & EaW'(lin_q)); eb = eb | ({EbW{on_q[SH]}} & EbW'(e_q));
-    ea = ea | ({EaW{on_q[SCk]}} & EaW'(fz_w)); eb = eb | ({EbW{on_q[SCk]}} & EbW'(h_q));
+    ea = ea | ({EaW{on_q[SH]}} & (EaW'(lin_q) << ShH));  // N
+    eb = eb | ({EbW{on_q[SH]}} & EbW'(e_q));
+    ea = ea | ({EaW{on_q[SCk]}} & (EaW'(fz_w) << ShCk));  // N
+    eb = eb | ({EbW{on_q[SCk]}} & EbW'(h_q));
     ea = ea | ({EaW{on_q[SP]}} & EaW'(coef_q)); eb = eb | ({EbW{on_q[SP]}} & EbW'(ck_q));
-    ea = ea | ({EaW{on_q[SKl]}} & EaW'(req_mu_q)); eb = eb | ({EbW{on_q[SKl]}} & EbW'(inv_h));
-    ea = ea | ({EaW{on_q[SGn]}} & EaW'(HalfTrack)); eb = eb | ({EbW{on_q[SGn]}} & EbW'(ck_q));
+    ea = ea | ({EaW{on_q[SKl]}} & (EaW'(req_mu_q) << ShKl));  // N
+    eb = eb | ({EbW{on_q[SKl]}} & EbW'(inv_h));
+    ea = ea | ({EaW{on_q[SGn]}} & (EaW'(HalfTrack) << ShGn));  // N
+    eb = eb | ({EbW{on_q[SGn]}} & EbW'(ck_q));
     ea = ea | ({EaW{on_q[SY]}} & EaW'(inv_v)); eb = eb | ({EbW{on_q[SY]}} & EbW'(p_q));
     ea = ea | ({EaW{on_q[SZn]}} & EaW'(y_q)); eb = eb | ({EbW{on_q[SZn]}} & EbW'(Log2e));
     ea = ea | ({EaW{on_q[SY2]}} & EaW'(ylo)); eb = eb | ({EbW{on_q[SY2]}} & EbW'(ylo));
     ea = ea | ({EaW{on_q[SY3]}} & EaW'(ylo)); eb = eb | ({EbW{on_q[SY3]}} & EbW'(y2_q));
     ea = ea | ({EaW{on_q[ST2]}} & EaW'(SerSixth)); eb = eb | ({EbW{on_q[ST2]}} & EbW'(y2_q));
     ea = ea | ({EaW{on_q[ST3]}} & EaW'(SerTwentyFourth)); eb = eb | ({EbW{on_q[ST3]}} & EbW'(y3_q));
-    ea = ea | ({EaW{on_q[SG]}} & EaW'(signed'(omp))); eb = eb | ({EbW{on_q[SG]}} & EbW'(inv_y));
-    ea = ea | ({EaW{on_q[SGam]}} & EaW'(bts_q)); eb = eb | ({EbW{on_q[SGam]}} & EbW'(g_q));
-    ea = ea | ({EaW{st_gk}} & EaW'(phi_q)); eb = eb | ({EbW{st_gk}} & EbW'(gk_q));
-    ea = ea | ({EaW{st_mm}} & EaW'(signed'(gain_q))); eb = eb | ({EbW{st_mm}} & EbW'(gk_q));
-    ea = ea | ({EaW{st_xj}} & EaW'(phi_q)); eb = eb | ({EbW{st_xj}} & EbW'(signed'(st_x0 ? xs0 : xk_q)));
+    ea = ea | ({EaW{on_q[SG]}} & (EaW'(signed'(omp)) << ShGr));  // N
+    eb = eb | ({EbW{on_q[SG]}} & EbW'(inv_y));
+    ea = ea | ({EaW{on_q[SGam]}} & (EaW'(bts_q) << ShGam));  // N
+    eb = eb | ({EbW{on_q[SGam]}} & EbW'(g_q));
+    ea = ea | ({EaW{st_gk}} & (EaW'(phi_q) << ShGk));  // N
+    eb = eb | ({EbW{st_gk}} & EbW'(gk_q));
+    ea = ea | ({EaW{st_mm}} & EaW'(signed'(gain_q))); eb = eb | ({EbW{st_mm}} & (EbW'(gk_q) << ShMm));  // N
+    ea = ea | ({EaW{st_xj}} & (EaW'(phi_q) << ShXj));  // N
+    eb = eb | ({EbW{st_xj}} & EbW'(signed'(st_x0 ? xs0 : xk_q)));
     ea = ea | ({EaW{st_gx}} & EaW'(signed'(gain_q))); eb = eb | ({EbW{st_gx}} & EbW'(signed'(xk_q)));
   end
 
