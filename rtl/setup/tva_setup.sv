@@ -18,11 +18,15 @@
 // the only multipliers of the block); every product of the set-up, including the Newton steps
 // of the reciprocal (1/V, 1/h, 1/y) and the polynomial of 2^f (exp_small, exp_neg), is one
 // engine step. A step drives the engine's operands (an AND-OR over the one-hot step register)
-// and loads its own register through its own narrowing of the product (tva_fx_quant, or the
-// rounding of the unit it belongs to, as in rtl/arith), so each result register keeps the C++
-// type of its value. The prologue (NP steps) runs once per request, then the wheel steps (NW
-// each) run for wheel 0, 1, .., Wheels-1 in turn: done_o after edge 1 + NP + Wheels NW
-// (hls/alloc/cycle_model.hpp setup_cycles(), same step tables).
+// and loads its own register with the narrowing of the product into the C++ type of its
+// value: most steps through one shared narrowing (AC_RND from bit NqR of the product, plus the
+// step's constant addend, then AC_SAT or AC_WRAP to the step's width; each such step shifts one
+// operand left so that its output LSB lands on bit NqR), the others through the rounding of
+// the unit they belong to (the reciprocal's Newton words, 2^f's terms, as in rtl/arith) or a
+// tva_fx_quant of their own (y, y^2, Phi, X_0, the series' g, MzX). The prologue (NP steps)
+// runs once per request, then the wheel steps (NW each) run for wheel 0, 1, .., Wheels-1 in
+// turn: done_o after edge 1 + NP + Wheels NW (hls/alloc/cycle_model.hpp setup_cycles(), same
+// step tables).
 //   prologue (step p written at edge 2 + p)
 //     0       V = max(v, v_min) normalised (leading one, seed ROM); Mz_ref [kNm] = Mz_ref
 //             InvScale; Tt clamp and status, x0
@@ -664,17 +668,8 @@ module tva_setup #(
   localparam int DfzPW = FzW + tva_cfg_pkg::InvFz0W;
   localparam int DfzPF = FzF + tva_cfg_pkg::InvFz0F;
   localparam int DfzSW = DfzPW + 2;
-  logic signed [DfzSW-1:0] dfz_s;
   logic [DfzW-1:0]         dfz_d, dfz_q;
-  // (the constant and the aligned addends below touch only the bits from their LSB up: the
-  // adders cover those bits, the lower ones pass through)
-  if (DfzPF >= 1 && DfzPF < DfzPW) begin : g_dfz_narrow
-    assign dfz_s = {(DfzSW - DfzPF)'(ep[DfzPW-1:DfzPF]) - (DfzSW - DfzPF)'(1), ep[DfzPF-1:0]};
-  end else begin : g_dfz_wide
-    assign dfz_s = signed'(DfzSW'(ep[DfzPW-1:0])) - (DfzSW'(1) <<< DfzPF);
-  end
-  tva_fx_quant #(.InW(DfzSW), .InF(DfzPF), .InS(1'b1), .OutW(DfzW), .OutF(DfzF), .OutS(1'b1), .Round(1), .Sat(1'b1)) u_dfz_q (
-    .a_i(dfz_s), .y_o(dfz_d));
+  assign dfz_d = nq_out[DfzW-1:0];  // shared narrowing (below; the -1 as its addend)
 
   // arg = pkx3 dfz; lin = pkx1 + pkx2 dfz (pkx1 aligned to the product's fraction bits)
   localparam int ArgPW = tva_cfg_pkg::Pkx3W + DfzW;
@@ -684,16 +679,9 @@ module tva_setup #(
   localparam int LinAl = LinPF - tva_cfg_pkg::Pkx1F;  // pkx1's left shift (>= 0)
   localparam int LinSW = ((LinPW > tva_cfg_pkg::Pkx1W + LinAl) ? LinPW : tva_cfg_pkg::Pkx1W + LinAl) + 1;
   logic [ExpArgW-1:0]      arg_d, arg_q;
-  logic signed [LinSW-1:0] lin_s;
   logic [LinW-1:0]         lin_d, lin_q;
   assign arg_d = nq_out[ExpArgW-1:0];  // shared narrowing (below)
-  if (LinAl >= 1 && LinAl < LinPW) begin : g_lin_narrow
-    assign lin_s = {(LinSW - LinAl)'(signed'(ep[LinPW-1:LinAl])) + (LinSW - LinAl)'(signed'(Pkx1)), ep[LinAl-1:0]};
-  end else begin : g_lin_wide
-    assign lin_s = LinSW'(signed'(ep[LinPW-1:0])) + (LinSW'(signed'(Pkx1)) <<< LinAl);
-  end
-  tva_fx_quant #(.InW(LinSW), .InF(LinPF), .InS(1'b1), .OutW(LinW), .OutF(LinF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_lin_q (
-    .a_i(lin_s), .y_o(lin_d));
+  assign lin_d = nq_out[LinW-1:0];  // shared narrowing (below; pkx1 as its addend)
 
   // coef = c1 + c2 (kappa + 1) (kappa + 1: one more bit, exact; c1 aligned to the product's
   // fraction bits)
@@ -703,16 +691,9 @@ module tva_setup #(
   localparam int C1Al = C2PF - tva_cfg_pkg::ATsC1F;  // c1's left shift (>= 0)
   localparam int CoefSW = ((C2PW > tva_cfg_pkg::ATsC1W + 1 + C1Al) ? C2PW : tva_cfg_pkg::ATsC1W + 1 + C1Al) + 1;
   logic signed [K1W-1:0]    k1;
-  logic signed [CoefSW-1:0] coef_s;
   logic [CoefW-1:0]         coef_d, coef_q;
   assign k1 = K1W'(signed'(kappa_w)) + (K1W'(1) <<< KappaF);
-  if (C1Al >= 1 && C1Al < C2PW) begin : g_coef_narrow
-    assign coef_s = {(CoefSW - C1Al)'(signed'(ep[C2PW-1:C1Al])) + (CoefSW - C1Al)'(ATsC1), ep[C1Al-1:0]};
-  end else begin : g_coef_wide
-    assign coef_s = CoefSW'(signed'(ep[C2PW-1:0])) + (signed'(CoefSW'(ATsC1)) <<< C1Al);
-  end
-  tva_fx_quant #(.InW(CoefSW), .InF(C2PF), .InS(1'b1), .OutW(CoefW), .OutF(CoefF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_coef_q (
-    .a_i(coef_s), .y_o(coef_d));
+  assign coef_d = nq_out[CoefW-1:0];  // shared narrowing (below; c1 as its addend)
 
   // h = lin exp(arg)
   localparam int HPW = LinW + ExpSmallW;
@@ -768,8 +749,7 @@ module tva_setup #(
   assign ylo = y_q[YLoW-1:0];
   tva_fx_quant #(.InW(2 * YLoW), .InF(2 * YF), .InS(1'b0), .OutW(Y2W), .OutF(Y2F), .OutS(1'b0), .Round(1), .Sat(1'b0)) u_y2_q (
     .a_i(ep[2*YLoW-1:0]), .y_o(y2_d));
-  tva_fx_quant #(.InW(Y2W + YLoW), .InF(Y2F + YF), .InS(1'b0), .OutW(Y3W), .OutF(Y3F), .OutS(1'b0), .Round(1), .Sat(1'b0)) u_y3_q (
-    .a_i(ep[Y2W+YLoW-1:0]), .y_o(y3_d));
+  assign y3_d = nq_out[Y3W-1:0];  // shared narrowing (below; AC_WRAP)
 
   // g = 1 - y/2 + y2/6 - y3/24 (series, all terms aligned to SerF fraction bits, exact)
   //  or (1 - exp(-y)) / y (1 - exp(-y): two more bits, signed, exact)
@@ -869,6 +849,10 @@ module tva_setup #(
   localparam int DGk = PhiF;                    // (PhiF + GmF) - GmF
   localparam int DMm = GainF + GmF - MCoefF;
   localparam int DXj = PhiF;                    // (PhiF + XAccF) - XAccF
+  localparam int DDfz = DfzPF - DfzF;
+  localparam int DLin = LinPF - LinF;
+  localparam int DCoef = C2PF - CoefF;
+  localparam int DY3 = Y2F + YF - Y3F;
   localparam int NqR1 = (DMzr > DInvV) ? DMzr : DInvV;
   localparam int NqR2 = (DInvH > DInvY) ? DInvH : DInvY;
   localparam int NqR3 = (DBts > DArg) ? DBts : DArg;
@@ -879,7 +863,10 @@ module tva_setup #(
   localparam int NqR8 = (NqR1 > NqR2) ? NqR1 : NqR2;
   localparam int NqR9 = (NqR3 > NqR4) ? NqR3 : NqR4;
   localparam int NqR10 = (NqR5 > NqR6) ? NqR5 : NqR6;
-  localparam int NqR11 = (NqR7 > DXj) ? NqR7 : DXj;
+  localparam int NqR14 = (DDfz > DLin) ? DDfz : DLin;
+  localparam int NqR15 = (DCoef > DY3) ? DCoef : DY3;
+  localparam int NqR16 = (NqR14 > NqR15) ? NqR14 : NqR15;
+  localparam int NqR11 = (NqR7 > DXj) ? ((NqR7 > NqR16) ? NqR7 : NqR16) : ((DXj > NqR16) ? DXj : NqR16);
   localparam int NqR12 = (NqR8 > NqR9) ? NqR8 : NqR9;
   localparam int NqR13 = (NqR10 > NqR11) ? NqR10 : NqR11;
   localparam int NqR = (NqR12 > NqR13) ? NqR12 : NqR13;
@@ -887,6 +874,7 @@ module tva_setup #(
   localparam int ShBts = NqR - DBts, ShArg = NqR - DArg, ShH = NqR - DH, ShCk = NqR - DCk;
   localparam int ShKl = NqR - DKl, ShGn = NqR - DGn, ShGr = NqR - DGr, ShGam = NqR - DGam;
   localparam int ShGk = NqR - DGk, ShMm = NqR - DMm, ShXj = NqR - DXj;
+  localparam int ShDfz = NqR - DDfz, ShLin = NqR - DLin, ShCoef = NqR - DCoef, ShY3 = NqR - DY3;
   // every shifted operand must fit its engine operand (unsigned ones below the sign bit)
   if (DMzr < 1 || DInvV < 1 || DInvH < 1 || DInvY < 1 || DBts < 1 || DArg < 1 || DH < 1 || DCk < 1
       || DKl < 1 || DGn < 1 || DGr < 1 || DGam < 1 || DGk < 1 || DMm < 1 || DXj < 1
@@ -894,7 +882,11 @@ module tva_setup #(
       || tva_cfg_pkg::BTsCoefW + ShBts >= EaW || tva_cfg_pkg::Pkx3W + ShArg > EaW || LinW + ShH >= EaW
       || FzW + ShCk >= EaW || MuW + ShKl >= EaW || tva_cfg_pkg::HalfTrackW + ShGn >= EaW
       || OmpW + ShGr > EaW || BTsW + ShGam >= EaW || PhiW + ShGk >= EaW || GmW + ShMm >= EbW
-      || PhiW + ShXj >= EaW || NqOW < ExpArgW || NqOW < GainW || NqOW < BTsW || NqOW < KlimW
+      || PhiW + ShXj >= EaW || DDfz < 1 || DLin < 1 || DCoef < 1 || DY3 < 1
+      || tva_cfg_pkg::InvFz0W + ShDfz >= EaW || tva_cfg_pkg::Pkx2W + ShLin > EaW
+      || tva_cfg_pkg::ATsC2W + ShCoef >= EaW || YLoW + ShY3 >= EaW
+      || LinF < tva_cfg_pkg::Pkx1F || CoefF < tva_cfg_pkg::ATsC1F || NqOW < DfzW || NqOW < LinW
+      || NqOW < CoefW || NqOW < Y3W || NqOW < ExpArgW || NqOW < GainW || NqOW < BTsW || NqOW < KlimW
       || NqOW < GammaW || NqOW < GmW || NqOW < MCoefW) begin : g_check_shared_narrowing
     $error("tva_setup: a shared-narrowing step does not fit the engine's operands");
   end
@@ -910,7 +902,11 @@ module tva_setup #(
   localparam int NqT8 = (NqT1 > NqT2) ? NqT1 : NqT2;
   localparam int NqT9 = (NqT3 > NqT4) ? NqT3 : NqT4;
   localparam int NqT10 = (NqT5 > NqT6) ? NqT5 : NqT6;
-  localparam int NqT11 = (NqT7 > XjPW + ShXj) ? NqT7 : XjPW + ShXj;
+  localparam int NqT14 = (DfzSW + ShDfz > LinSW + ShLin) ? DfzSW + ShDfz : LinSW + ShLin;
+  localparam int NqT15 = (CoefSW + ShCoef > Y2W + YLoW + ShY3) ? CoefSW + ShCoef : Y2W + YLoW + ShY3;
+  localparam int NqT16 = (NqT14 > NqT15) ? NqT14 : NqT15;
+  localparam int NqT17 = (NqT7 > NqT16) ? NqT7 : NqT16;
+  localparam int NqT11 = (NqT17 > XjPW + ShXj) ? NqT17 : XjPW + ShXj;
   localparam int NqT12 = (NqT8 > NqT9) ? NqT8 : NqT9;
   localparam int NqT13 = (NqT10 > NqT11) ? NqT10 : NqT11;
   localparam int NqTop = ((NqT12 > NqT13) ? NqT12 : NqT13) + 1;
@@ -918,8 +914,19 @@ module tva_setup #(
   if (NqTop > EpW || NqW - 2 < NqOW) begin : g_check_nq_width
     $error("tva_setup: shared narrowing wider than the engine's product");
   end
+  // addends (in output LSBs: their bits are all at or above the output's LSB, so they do not
+  // change the rounding bit): dfz - 1, lin + pkx1, coef + c1
+  logic n_dfz, n_lin, n_coef;
+  assign n_dfz = on_q[SDfz];
+  assign n_lin = on_q[SLin];
+  assign n_coef = on_q[SCoef];
+  localparam logic [NqW-1:0] KDfz = -(NqW'(1) << DfzF);
+  localparam logic [NqW-1:0] KLin = NqW'(signed'(Pkx1)) << (LinF - tva_cfg_pkg::Pkx1F);
+  localparam logic [NqW-1:0] KCoef = NqW'(ATsC1) << (CoefF - tva_cfg_pkg::ATsC1F);
+  logic [NqW-1:0] nq_k;
+  assign nq_k = ({NqW{n_dfz}} & KDfz) | ({NqW{n_lin}} & KLin) | ({NqW{n_coef}} & KCoef);
   logic signed [NqW-1:0] nq_r;
-  assign nq_r = NqW'(signed'(ep[NqTop-1:NqR])) + NqW'(ep[NqR-1]);  // AC_RND
+  assign nq_r = NqW'(signed'(ep[NqTop-1:NqR])) + nq_k + NqW'(ep[NqR-1]);  // AC_RND
   // AC_SAT: in range when the bits from TopLo (OutW - 1 signed, OutW unsigned) up repeat the sign
   // and, unsigned, the sign is 0 (as tva_fx_quant); mask marks the bits from TopLo up.
   logic n_mzr, n_inv_v, n_inv_h, n_inv_y, n_bts, n_arg, n_h, n_ck, n_kl, n_gn, n_gr, n_gam;
@@ -946,6 +953,7 @@ module tva_setup #(
     // signed outputs: MzT, ExpArgT, GainT, MCoefT, XAccT
     if (n_mzr) begin nq_mask = nq_mask | ('1 << (MzW - 1)); nq_max = nq_max | NqOW'({(MzW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (MzW - 1)); nq_s = 1'b1; end
     if (n_arg) begin nq_mask = nq_mask | ('1 << (ExpArgW - 1)); nq_max = nq_max | NqOW'({(ExpArgW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (ExpArgW - 1)); nq_s = 1'b1; end
+    if (n_dfz) begin nq_mask = nq_mask | ('1 << (DfzW - 1)); nq_max = nq_max | NqOW'({(DfzW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (DfzW - 1)); nq_s = 1'b1; end
     if (n_gn) begin nq_mask = nq_mask | ('1 << (GainW - 1)); nq_max = nq_max | NqOW'({(GainW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (GainW - 1)); nq_s = 1'b1; end
     if (st_mm) begin nq_mask = nq_mask | ('1 << (MCoefW - 1)); nq_max = nq_max | NqOW'({(MCoefW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (MCoefW - 1)); nq_s = 1'b1; end
     if (st_xj) begin nq_mask = nq_mask | ('1 << (XAccW - 1)); nq_max = nq_max | NqOW'({(XAccW-1){1'b1}}); nq_min = nq_min | (NqOW'(1) << (XAccW - 1)); nq_s = 1'b1; end
@@ -954,6 +962,9 @@ module tva_setup #(
     if (n_inv_h) begin nq_mask = nq_mask | ('1 << InvHW); nq_max = nq_max | NqOW'({InvHW{1'b1}}); end
     if (n_inv_y) begin nq_mask = nq_mask | ('1 << InvYW); nq_max = nq_max | NqOW'({InvYW{1'b1}}); end
     if (n_bts) begin nq_mask = nq_mask | ('1 << BTsW); nq_max = nq_max | NqOW'({BTsW{1'b1}}); end
+    if (n_lin) begin nq_mask = nq_mask | ('1 << LinW); nq_max = nq_max | NqOW'({LinW{1'b1}}); end
+    if (n_coef) begin nq_mask = nq_mask | ('1 << CoefW); nq_max = nq_max | NqOW'({CoefW{1'b1}}); end
+    // y^3: AC_WRAP (no clamp: the mask stays 0)
     if (n_h) begin nq_mask = nq_mask | ('1 << HW); nq_max = nq_max | NqOW'({HW{1'b1}}); end
     if (n_ck) begin nq_mask = nq_mask | ('1 << CkW); nq_max = nq_max | NqOW'({CkW{1'b1}}); end
     if (n_kl) begin nq_mask = nq_mask | ('1 << KlimW); nq_max = nq_max | NqOW'({KlimW{1'b1}}); end
@@ -993,12 +1004,15 @@ module tva_setup #(
     ea = ea | ({EaW{exp_t3}} & EaW'(et2_q)); eb = eb | ({EbW{exp_t3}} & EbW'(ets_q));
     ea = ea | ({EaW{exp_e2}} & EaW'(rom)); eb = eb | ({EbW{exp_e2}} & EbW'(epoly_q));
     // wheel steps
-    ea = ea | ({EaW{on_q[SDfz]}} & EaW'(InvFz0)); eb = eb | ({EbW{on_q[SDfz]}} & EbW'(fz_w));
+    ea = ea | ({EaW{on_q[SDfz]}} & (EaW'(InvFz0) << ShDfz));  // N
+    eb = eb | ({EbW{on_q[SDfz]}} & EbW'(fz_w));
     ea = ea | ({EaW{on_q[SArg]}} & (EaW'(signed'(Pkx3)) << ShArg));  // N
     eb = eb | ({EbW{on_q[SArg]}} & EbW'(signed'(dfz_q)));
-    ea = ea | ({EaW{on_q[SLin]}} & EaW'(signed'(Pkx2))); eb = eb | ({EbW{on_q[SLin]}} & EbW'(signed'(dfz_q)));
+    ea = ea | ({EaW{on_q[SLin]}} & (EaW'(signed'(Pkx2)) << ShLin));  // N
+    eb = eb | ({EbW{on_q[SLin]}} & EbW'(signed'(dfz_q)));
     ea = ea | ({EaW{on_q[SZs]}} & EaW'(signed'(arg_q))); eb = eb | ({EbW{on_q[SZs]}} & EbW'(Log2e));
-    ea = ea | ({EaW{on_q[SCoef]}} & EaW'(ATsC2)); eb = eb | ({EbW{on_q[SCoef]}} & EbW'(signed'(k1)));
+    ea = ea | ({EaW{on_q[SCoef]}} & (EaW'(ATsC2) << ShCoef));  // N
+    eb = eb | ({EbW{on_q[SCoef]}} & EbW'(signed'(k1)));
     ea = ea | ({EaW{on_q[SH]}} & (EaW'(lin_q) << ShH));  // N
     eb = eb | ({EbW{on_q[SH]}} & EbW'(e_q));
     ea = ea | ({EaW{on_q[SCk]}} & (EaW'(fz_w) << ShCk));  // N
@@ -1011,7 +1025,8 @@ module tva_setup #(
     ea = ea | ({EaW{on_q[SY]}} & EaW'(inv_v)); eb = eb | ({EbW{on_q[SY]}} & EbW'(p_q));
     ea = ea | ({EaW{on_q[SZn]}} & EaW'(y_q)); eb = eb | ({EbW{on_q[SZn]}} & EbW'(Log2e));
     ea = ea | ({EaW{on_q[SY2]}} & EaW'(ylo)); eb = eb | ({EbW{on_q[SY2]}} & EbW'(ylo));
-    ea = ea | ({EaW{on_q[SY3]}} & EaW'(ylo)); eb = eb | ({EbW{on_q[SY3]}} & EbW'(y2_q));
+    ea = ea | ({EaW{on_q[SY3]}} & (EaW'(ylo) << ShY3));  // N
+    eb = eb | ({EbW{on_q[SY3]}} & EbW'(y2_q));
     ea = ea | ({EaW{on_q[ST2]}} & EaW'(SerSixth)); eb = eb | ({EbW{on_q[ST2]}} & EbW'(y2_q));
     ea = ea | ({EaW{on_q[ST3]}} & EaW'(SerTwentyFourth)); eb = eb | ({EbW{on_q[ST3]}} & EbW'(y3_q));
     ea = ea | ({EaW{on_q[SG]}} & (EaW'(signed'(omp)) << ShGr));  // N
