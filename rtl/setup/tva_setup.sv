@@ -37,30 +37,36 @@
 //   wheel steps (wheel i's step s written at edge 2 + NP + NW i + s)
 //     0       dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o
 //     1, 2    arg = pkx3 dfz;  lin = pkx1 + pkx2 dfz
-//     3 .. 8  exp_small(arg): z = arg log2 e, t, t^2, t/6, t^3/6 + polynomial, ROM x poly
-//     9       coef = c1 + c2 (kappa + 1);  exp(arg) = 2^f << m (shift, round, clamp)
-//     10      h = lin exp(arg)
-//     11      Ck = Fz h -> ck_o;  h normalised for 1/h
-//     12 .. 15  1/h: two Newton steps
-//     16      1/h = y 2^q, rounded into InvHT
-//     17      coef Ck (exact)
-//     18      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
-//     19      gain = +-(d/2) Ck -> gain_o
-//     20      y = coef Ck / V
-//     21      exp_neg: -z = -y log2 e;  y normalised for 1/y
-//     22 .. 30  1/y's Newton steps (22, 24, 26, 28) interleaved with exp_neg's t (23), t^2
-//             (25), t/6 (27), t^3/6 + polynomial (29), ROM x poly (30)
-//     31      1/y = y 2^q, rounded into InvYT
-//     32      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp)
-//     33      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-//     34, 35  series y^2 / 6, y^3 / 24 (exact)
-//     36      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
-//     37      Gamma = b Ts g -> gamma_o (G_0)
-//     37 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
-//     37 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
-//     37 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
-//     38 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
-//                   Wheels-1 rounds it -> mzx_o;  NW = 37 + 4H (49), SetupCycles = 1 + 8 + 4 NW
+//     3 .. 7  exp_small(arg): z = arg log2 e, t, t^2, t/6, t^3/6
+//     8       coef = c1 + c2 (kappa + 1);  exp_small's polynomial 1 + t + t^2/2 + t^3/6
+//     9       exp_small: ROM x polynomial
+//     10      exp(arg) = 2^f << m (shift, round, clamp; no product)
+//     11      h = lin exp(arg)
+//     12      Ck = Fz h -> ck_o;  h normalised for 1/h
+//     13 .. 16  1/h: two Newton steps
+//     17      1/h = y 2^q, rounded into InvHT
+//     18      coef Ck (exact)
+//     19      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
+//     20      gain = +-(d/2) Ck -> gain_o
+//     21      y = coef Ck / V
+//     22      exp_neg: -z = -y log2 e;  y normalised for 1/y
+//     23 .. 30  1/y's Newton steps (23, 25, 27, 29) interleaved with exp_neg's t (24), t^2
+//             (26), t/6 (28), t^3/6 (30)
+//     31      1/y = y 2^q, rounded into InvYT;  exp_neg's polynomial
+//     32      exp_neg: ROM x polynomial
+//     33      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp)
+//     34      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+//     35, 36  series y^2 / 6, y^3 / 24 (exact)
+//     37      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
+//     38      Gamma = b Ts g -> gamma_o (G_0)
+//     38 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
+//     38 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
+//     38 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
+//     39 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
+//                   Wheels-1 rounds it -> mzx_o;  NW = 38 + 4H (50), SetupCycles = 1 + 8 + 4 NW
+// The polynomial of 2^f is summed in the step after t^3/6 (from registers), and each exp's
+// shift in a step of its own or beside another step's product, so that no clock holds a product
+// and a second carry chain after its rounding.
 // A unit's intermediate values stay in their registers until the unit's next use (y and q of
 // the reciprocal until the next normalisation, f, m / s and the 2^f terms of the exp until the
 // next z). Logic per clock: the operand AND-OR, the engine (multipliers and limb adders), one
@@ -217,44 +223,45 @@ module tva_setup #(
   localparam int NP   = 8;
   // Wheel steps (wheel i runs step s while on_q[s] and wh_q = i, i = 0..Wheels-1 in turn; the
   // names are those of kSetupWheelBodySteps, then the response form, 4 Horizon steps).
-  localparam int SDfz  = 0;   // dfz = Fz InvFz0 - 1
+  localparam int SDfz  = 0;   // dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o
   localparam int SArg  = 1;   // arg = pkx3 dfz
   localparam int SLin  = 2;   // lin = pkx1 + pkx2 dfz
   localparam int SZs   = 3;   // exp_small: z = arg log2 e -> f, m
   localparam int STs   = 4;   //   t = (f - k/64) ln 2
   localparam int ST2s  = 5;   //   t^2
   localparam int STss  = 6;   //   t / 6 (exact)
-  localparam int ST3s  = 7;   //   t^3 / 6, polynomial
-  localparam int SE2s  = 8;   //   2^(k/64) polynomial
-  localparam int SCoef = 9;   // coef = c1 + c2 (kappa + 1);  exp(arg) = 2^f << m (shift, no product)
-  localparam int SH    = 10;  // h = lin exp(arg)
-  localparam int SCk   = 11;  // Ck = Fz h -> ck_o;  h normalised, seed of 1/h
-  localparam int SMyh1 = 12;  // 1/h Newton 1: m y
-  localparam int SNyh1 = 13;  //               y (2 - m y)
-  localparam int SMyh2 = 14;  // 1/h Newton 2: m y
-  localparam int SNyh2 = 15;  //               y (2 - m y)
-  localparam int SDnh  = 16;  // 1/h = y 2^q (denormalised, rounded)
-  localparam int SP    = 17;  // coef Ck (exact)
-  localparam int SKl   = 18;  // klim = min(kappa_max, mu / h) -> klim_o
-  localparam int SGn   = 19;  // gain = +-(d/2) Ck -> gain_o
-  localparam int SY    = 20;  // y = coef Ck / V
-  localparam int SZn   = 21;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
-  localparam int SMyy1 = 22;  // 1/y Newton 1: m y
-  localparam int STn   = 23;  // exp_neg t
-  localparam int SNyy1 = 24;  // 1/y Newton 1: y (2 - m y)
-  localparam int ST2n  = 25;  // exp_neg t^2
-  localparam int SMyy2 = 26;  // 1/y Newton 2: m y
-  localparam int STsn  = 27;  // exp_neg t / 6
-  localparam int SNyy2 = 28;  // 1/y Newton 2: y (2 - m y)
-  localparam int ST3n  = 29;  // exp_neg t^3 / 6, polynomial
-  localparam int SE2n  = 30;  // exp_neg 2^(k/64) polynomial
-  localparam int SDny  = 31;  // 1/y = y 2^q (denormalised, rounded)
-  localparam int SY2   = 32;  // series y^2;  exp(-y) = 2^f >> s (shift, no product)
-  localparam int SY3   = 33;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-  localparam int ST2   = 34;  // series y^2 / 6 (exact)
-  localparam int ST3   = 35;  // series y^3 / 24 (exact)
-  localparam int SG    = 36;  // g = series or (1 - exp(-y)) / y
-  localparam int SGam  = 37;  // Gamma = b Ts g -> gamma_o (G_0)
+  localparam int ST3s  = 7;   //   t^3 / 6
+  localparam int SCoef = 8;   // coef = c1 + c2 (kappa + 1);  exp_small's polynomial (no product)
+  localparam int SE2s  = 9;   //   2^(k/64) polynomial
+  localparam int SEs   = 10;  //   exp(arg) = 2^f << m (shift, round, clamp; the engine idles)
+  localparam int SH    = 11;  // h = lin exp(arg)
+  localparam int SCk   = 12;  // Ck = Fz h -> ck_o;  h normalised, seed of 1/h
+  localparam int SMyh1 = 13;  // 1/h Newton 1: m y
+  localparam int SNyh1 = 14;  //               y (2 - m y)
+  localparam int SMyh2 = 15;  // 1/h Newton 2: m y
+  localparam int SNyh2 = 16;  //               y (2 - m y)
+  localparam int SDnh  = 17;  // 1/h = y 2^q (denormalised, rounded)
+  localparam int SP    = 18;  // coef Ck (exact)
+  localparam int SKl   = 19;  // klim = min(kappa_max, mu / h) -> klim_o
+  localparam int SGn   = 20;  // gain = +-(d/2) Ck -> gain_o
+  localparam int SY    = 21;  // y = coef Ck / V
+  localparam int SZn   = 22;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
+  localparam int SMyy1 = 23;  // 1/y Newton 1: m y
+  localparam int STn   = 24;  // exp_neg t
+  localparam int SNyy1 = 25;  // 1/y Newton 1: y (2 - m y)
+  localparam int ST2n  = 26;  // exp_neg t^2
+  localparam int SMyy2 = 27;  // 1/y Newton 2: m y
+  localparam int STsn  = 28;  // exp_neg t / 6
+  localparam int SNyy2 = 29;  // 1/y Newton 2: y (2 - m y)
+  localparam int ST3n  = 30;  // exp_neg t^3 / 6
+  localparam int SDny  = 31;  // 1/y = y 2^q (denormalised, rounded);  exp_neg's polynomial
+  localparam int SE2n  = 32;  // exp_neg 2^(k/64) polynomial
+  localparam int SY2   = 33;  // series y^2;  exp(-y) = 2^f >> s (shift, no product)
+  localparam int SY3   = 34;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+  localparam int ST2   = 35;  // series y^2 / 6 (exact)
+  localparam int ST3   = 36;  // series y^3 / 24 (exact)
+  localparam int SG    = 37;  // g = series or (1 - exp(-y)) / y
+  localparam int SGam  = 38;  // Gamma = b Ts g -> gamma_o (G_0)
   //   SGam + 1 + 2m      M_m = g G_m -> mc_o (m = 0..H-1)
   //   SGam + 2k          G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
   //   SX0 + 2j           X_{j+1} = Phi X_j -> xs_o (j = 0..H-1, X_0 = x0)
@@ -576,6 +583,7 @@ module tva_setup #(
   logic [TW-1:0]  et_q;
   logic [T2W-1:0] et2_q;
   logic [TsW-1:0] ets_q;
+  logic [T3W-1:0] et3_q;
   logic [PolyW-1:0] epoly_q;
   logic [E2W-1:0] ee2_q;
   logic [E2W-1:0] rom;
@@ -616,9 +624,10 @@ module tva_setup #(
   assign t_d = TW'(ep[PtW-1:DT]) + TW'(ep[DT-1]);
   assign t2_d = T2W'(ep[Pt2W-1:DT2]) + T2W'(ep[DT2-1]);
   assign t3_d = T3W'(ep[Pt3W-1:DT3]) + T3W'(ep[DT3-1]);
-  // 1 + t + (t2 >> 1) + t3s: ac_fixed '>>' keeps t2's type, so t2's LSB is dropped.
+  // 1 + t + (t2 >> 1) + t3s: ac_fixed '>>' keeps t2's type, so t2's LSB is dropped (from the
+  // registers, in the step after t3s)
   assign psum = (PSumW'(1) << PSumF) + (PSumW'(et_q) << (PSumF - TF))
-              + ((PSumW'(et2_q) >> 1) << (PSumF - T2F)) + (PSumW'(t3_d) << (PSumF - T3F));
+              + ((PSumW'(et2_q) >> 1) << (PSumF - T2F)) + (PSumW'(et3_q) << (PSumF - T3F));
   assign poly_d = PolyW'(psum[PSumW-1:DPoly]) + PolyW'(psum[DPoly-1]);
   assign e2_d = E2W'(ep[PrW-1:DPr]) + E2W'(ep[DPr-1]);
   // shift, round, clamp (steps without product)
@@ -657,9 +666,10 @@ module tva_setup #(
     if (exp_t) et_q <= t_d;
     if (exp_t2) et2_q <= t2_d;
     if (exp_ts) ets_q <= ep[TsW-1:0];
-    if (exp_t3) epoly_q <= poly_d;
+    if (exp_t3) et3_q <= t3_d;
+    if (on_q[SCoef] || on_q[SDny]) epoly_q <= poly_d;
     if (exp_e2) ee2_q <= e2_d;
-    if (on_q[SCoef]) e_q <= es_d;
+    if (on_q[SEs]) e_q <= es_d;
     if (on_q[SY2]) phiw_q <= en_d;
   end
 

@@ -20,13 +20,13 @@ TEST(CycleModel, SolveFitsTheBudget) {
                    kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
   // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 8 prologue
-  // steps, then 37 + 4 H = 49 engine steps per wheel: 1 + 8 + 4 x 49 = 205 cycles (wheel 3's
+  // steps, then 38 + 4 H = 50 engine steps per wheel: 1 + 8 + 4 x 50 = 209 cycles (wheel 3's
   // MzX_3 is the last output); the swarm (I + 1)(T P + L) + final = 65 x (3 x 16 + 12) + 2 = 3902.
   EXPECT_EQ(static_cast<int>(kSetupPrologueSteps.size()), 8);
-  EXPECT_EQ(setup_wheel_steps(), 49);
-  EXPECT_EQ(setup_cycles(), 205);
+  EXPECT_EQ(setup_wheel_steps(), 50);
+  EXPECT_EQ(setup_cycles(), 209);
   EXPECT_EQ(FxConfig::eval_interval, tva::kHorizon);  // one horizon step per clock
-  EXPECT_EQ(c, 4107);
+  EXPECT_EQ(c, 4111);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {
