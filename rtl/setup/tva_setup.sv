@@ -350,10 +350,11 @@ module tva_setup #(
   assign fz_zero = fz_w == '0;
 
   // ---------------------------------------------------------------- the product engine
-  // One exact signed product ea x eb per clock (EaW x EbW bits, two's complement): ea's low limb
-  // (unsigned) and high limb (signed) each times eb on LimbW x LimbW multipliers in limbs
-  // (tva_mul_limbs: ceil(EbW / LimbW) each). A step drives ea / eb with its operands (an unsigned
-  // one zero-extended, a signed one sign-extended) and takes the low AW + BW bits of ep as its
+  // One exact signed product ea x eb per clock (ea unsigned, EaW bits; eb signed, EbW bits):
+  // ea's low and high limbs (unsigned) each times eb on LimbW x LimbW multipliers in limbs
+  // (tva_mul_limbs: ceil(EbW / LimbW) each). A step drives ea with an unsigned operand
+  // (zero-extended; a signed constant as its magnitude, its sign moved onto eb) and eb with the
+  // other (zero- or sign-extended) and takes the low AW + BW bits of ep as its
   // exact product (the ac_fixed product: AW + BW bits, the fraction bits added), which its own
   // narrowing (tva_fx_quant or the unit's rounding) turns into its register's type.
   localparam int LimbW = 18;                  // one Stratix III 18x18 multiplier operand
@@ -366,7 +367,7 @@ module tva_setup #(
   logic [EpW-1:0] ep;
   tva_mul_limbs #(.AW(LimbW), .AS(1'b0), .BW(EbW), .BS(1'b1), .LimbW(LimbW)) u_mul_lo (
     .a_i(ea[LimbW-1:0]), .b_i(eb), .y_o(ep_lo));
-  tva_mul_limbs #(.AW(EaW - LimbW), .AS(1'b1), .BW(EbW), .BS(1'b1), .LimbW(LimbW)) u_mul_hi (
+  tva_mul_limbs #(.AW(EaW - LimbW), .AS(1'b0), .BW(EbW), .BS(1'b1), .LimbW(LimbW)) u_mul_hi (
     .a_i(ea[EaW-1:LimbW]), .b_i(eb), .y_o(ep_hi));
   assign ep = EpW'(signed'(ep_lo)) + (EpW'(signed'(ep_hi)) <<< LimbW);
   logic unused_ep;
@@ -731,7 +732,7 @@ module tva_setup #(
   // gain = (d/2) Ck, sign by wheel side
   localparam int GnPW = tva_cfg_pkg::HalfTrackW + CkW;
   localparam int GnPF = tva_cfg_pkg::HalfTrackF + CkF;
-  logic [GainW-1:0] gn_d, gain_d, gain_q;
+  logic [GainW-1:0] gn_d, gain_d, gain_q, gmag_q;  // gmag_q = gn_d >= 0
   assign gn_d = nq_out[GainW-1:0];  // shared narrowing (below)
   // kWheelSide: right wheels +1, left wheels -1 (GainT(-gain) never saturates: gain >= 0)
   assign gain_d = RightWheels[wh_q] ? gn_d : GainW'(-signed'(gn_d));
@@ -891,7 +892,7 @@ module tva_setup #(
       || MzRefW + ShMzr > EbW || NrW + ShInvV >= EbW || NrW + ShInvH >= EbW || NrW + ShInvY >= EbW
       || tva_cfg_pkg::BTsCoefW + ShBts >= EaW || tva_cfg_pkg::Pkx3W + ShArg > EaW || LinW + ShH >= EaW
       || FzW + ShCk >= EaW || MuW + ShKl >= EaW || tva_cfg_pkg::HalfTrackW + ShGn >= EaW
-      || OmpW + ShGr > EaW || BTsW + ShGam >= EaW || PhiW + ShGk >= EaW || GmW + ShMm >= EbW
+      || InvYW + ShGr > EaW || BTsW + ShGam >= EaW || PhiW + ShGk >= EaW || GainW + ShMm > EbW
       || PhiW + ShXj >= EaW || DDfz < 1 || DLin < 1 || DCoef < 1 || DY3 < 1
       || tva_cfg_pkg::InvFz0W + ShDfz >= EaW || tva_cfg_pkg::Pkx2W + ShLin > EaW
       || tva_cfg_pkg::ATsC2W + ShCoef >= EaW || YLoW + ShY3 >= EaW
@@ -991,6 +992,19 @@ module tva_setup #(
   logic unused_nq_mask;
   assign unused_nq_mask = nq_mask[NqW-1];
 
+  // signs moved onto eb (ea is unsigned): pkx2 and pkx3 by their magnitudes, -dfz when one is
+  // negative; g X as |g| (-X on left wheels)
+  localparam bit Pkx3Neg = Pkx3[tva_cfg_pkg::Pkx3W-1];
+  localparam bit Pkx2Neg = Pkx2[tva_cfg_pkg::Pkx2W-1];
+  localparam logic [tva_cfg_pkg::Pkx3W-1:0] Pkx3Mag = Pkx3Neg ? ~Pkx3 + 1'b1 : Pkx3;
+  localparam logic [tva_cfg_pkg::Pkx2W-1:0] Pkx2Mag = Pkx2Neg ? ~Pkx2 + 1'b1 : Pkx2;
+  localparam int DfzNW = DfzW + 1;
+  localparam int XkNW = XAccW + 1;
+  logic signed [DfzNW-1:0] dfz_n;
+  logic signed [XkNW-1:0]  xk_n;
+  assign dfz_n = DfzNW'(0) - DfzNW'(signed'(dfz_q));
+  assign xk_n = XkNW'(0) - XkNW'(signed'(xk_q));
+
   // ---------------------------------------------------------------- the engine's operands
   // One step at a time (one-hot on_q / pon_q): an AND-OR of each step's operands.
   always_comb begin
@@ -1016,11 +1030,11 @@ module tva_setup #(
     // wheel steps
     ea = ea | ({EaW{on_q[SDfz]}} & (EaW'(InvFz0) << ShDfz));  // N
     eb = eb | ({EbW{on_q[SDfz]}} & EbW'(fz_w));
-    ea = ea | ({EaW{on_q[SArg]}} & (EaW'(signed'(Pkx3)) << ShArg));  // N
-    eb = eb | ({EbW{on_q[SArg]}} & EbW'(signed'(dfz_q)));
-    ea = ea | ({EaW{on_q[SLin]}} & (EaW'(signed'(Pkx2)) << ShLin));  // N
-    eb = eb | ({EbW{on_q[SLin]}} & EbW'(signed'(dfz_q)));
-    ea = ea | ({EaW{on_q[SZs]}} & EaW'(signed'(arg_q))); eb = eb | ({EbW{on_q[SZs]}} & EbW'(Log2e));
+    ea = ea | ({EaW{on_q[SArg]}} & (EaW'(Pkx3Mag) << ShArg));  // N
+    eb = eb | ({EbW{on_q[SArg]}} & (Pkx3Neg ? EbW'(dfz_n) : EbW'(signed'(dfz_q))));
+    ea = ea | ({EaW{on_q[SLin]}} & (EaW'(Pkx2Mag) << ShLin));  // N
+    eb = eb | ({EbW{on_q[SLin]}} & (Pkx2Neg ? EbW'(dfz_n) : EbW'(signed'(dfz_q))));
+    ea = ea | ({EaW{on_q[SZs]}} & EaW'(Log2e)); eb = eb | ({EbW{on_q[SZs]}} & EbW'(signed'(arg_q)));
     ea = ea | ({EaW{on_q[SCoef]}} & (EaW'(ATsC2) << ShCoef));  // N
     eb = eb | ({EbW{on_q[SCoef]}} & EbW'(signed'(k1)));
     ea = ea | ({EaW{on_q[SH]}} & (EaW'(lin_q) << ShH));  // N
@@ -1039,16 +1053,18 @@ module tva_setup #(
     eb = eb | ({EbW{on_q[SY3]}} & EbW'(y2_q));
     ea = ea | ({EaW{on_q[ST2]}} & EaW'(SerSixth)); eb = eb | ({EbW{on_q[ST2]}} & EbW'(y2_q));
     ea = ea | ({EaW{on_q[ST3]}} & EaW'(SerTwentyFourth)); eb = eb | ({EbW{on_q[ST3]}} & EbW'(y3_q));
-    ea = ea | ({EaW{on_q[SG]}} & (EaW'(signed'(omp)) << ShGr));  // N
-    eb = eb | ({EbW{on_q[SG]}} & EbW'(inv_y));
+    ea = ea | ({EaW{on_q[SG]}} & (EaW'(inv_y) << ShGr));  // N
+    eb = eb | ({EbW{on_q[SG]}} & EbW'(signed'(omp)));
     ea = ea | ({EaW{on_q[SGam]}} & (EaW'(bts_q) << ShGam));  // N
     eb = eb | ({EbW{on_q[SGam]}} & EbW'(g_q));
     ea = ea | ({EaW{st_gk}} & (EaW'(phi_q) << ShGk));  // N
     eb = eb | ({EbW{st_gk}} & EbW'(gk_q));
-    ea = ea | ({EaW{st_mm}} & EaW'(signed'(gain_q))); eb = eb | ({EbW{st_mm}} & (EbW'(gk_q) << ShMm));  // N
+    ea = ea | ({EaW{st_mm}} & EaW'(gk_q)); eb = eb | ({EbW{st_mm}} & (EbW'(signed'(gain_q)) << ShMm));  // N
     ea = ea | ({EaW{st_xj}} & (EaW'(phi_q) << ShXj));  // N
     eb = eb | ({EbW{st_xj}} & EbW'(signed'(st_x0 ? xs0 : xk_q)));
-    ea = ea | ({EaW{st_gx}} & EaW'(signed'(gain_q))); eb = eb | ({EbW{st_gx}} & EbW'(signed'(xk_q)));
+    // g X = |g| (side X): |g| = the unsigned gain before its sign
+    ea = ea | ({EaW{st_gx}} & EaW'(gmag_q));
+    eb = eb | ({EbW{st_gx}} & (RightWheels[wh_q] ? EbW'(signed'(xk_q)) : EbW'(xk_n)));
   end
 
   // ---------------------------------------------------------------- step registers and outputs
@@ -1061,6 +1077,7 @@ module tva_setup #(
     if (on_q[SCk]) ck_q <= ck_d;
     if (on_q[SP]) p_q <= ep[PPW-1:0];
     if (on_q[SGn]) gain_q <= gain_d;
+    if (on_q[SGn]) gmag_q <= gn_d;
     if (on_q[SY]) y_q <= y_d;
     if (on_q[SY3]) phi_q <= phi_d;
     if (on_q[SY2]) y2_q <= y2_d;
