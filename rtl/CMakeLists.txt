@@ -104,6 +104,18 @@ function(tva_rtl_models_build)
     endif()
     foreach(_top ${_tops})
       get_property(_srcs GLOBAL PROPERTY TVA_RTL_SRCS_${_top})
+      # verilate() runs Verilator at configure time only when its command line changed, and
+      # otherwise reads the file list of the last run; an edited source (or package) can change
+      # that list, so a source newer than the list drops it and Verilator runs again here.
+      set(_vlist ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/tva_rtl_models_${_group}.dir/V${_top}.dir/V${_top}_copy.cmake)
+      if(EXISTS ${_vlist})
+        foreach(_src ${_srcs})
+          if(${_src} IS_NEWER_THAN ${_vlist})
+            file(REMOVE ${_vlist})
+            break()
+          endif()
+        endforeach()
+      endif()
       verilate(tva_rtl_models_${_group}
         SOURCES ${_srcs}
         TOP_MODULE ${_top}

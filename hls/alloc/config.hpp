@@ -340,9 +340,9 @@ struct FxConfigT {
   // alone); two clocks per step halves the evaluator's per-step multipliers. The second wheel
   // pair of the last step comes one clock after the first, and the cost's weight products and
   // terminal squares share units over a particle's last clocks, so L is two stages longer (14):
-  // 37 + 65 x (96 + 14) + 2 = 7,189 cycles per solve instead of 3,939 (still 47 times fewer
-  // than the paper's 344,741). The arithmetic and so every result stay as they are: only the schedule
-  // changes.
+  // with the 209-cycle set-up engine, 209 + 65 x (96 + 14) + 2 = 7,361 cycles per solve instead
+  // of 3,939 (still 46 times fewer than the paper's 344,741). The arithmetic and so every result
+  // stay as they are: only the schedule changes.
   static constexpr int eval_interval = 6;
 };
 

@@ -19,15 +19,15 @@ TEST(CycleModel, SolveFitsTheBudget) {
                        (FxConfig::eval_interval * FxConfig::particles + FxConfig::eval_latency) +
                    kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
-  // The set-up table in the header (rtl/setup/tva_setup.sv): 9 + E + G + H + S (kWheels - 1) =
-  // 9 + 6 + 7 + 3 + 4 x 3 = 37 cycles with the operator latencies and the wheel spacing S stated
-  // there (wheel 3's M_2 = g G_2 is the last output); the swarm (I + 1)(T P + L) + final = 65 x
-  // (6 x 16 + 14) + 2 = 7152.
-  EXPECT_EQ(kSetupWheelSpacing, 4);
-  EXPECT_EQ(setup_cycles(), 37);
+  // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 8 prologue
+  // steps, then 38 + 4 H = 50 engine steps per wheel: 1 + 8 + 4 x 50 = 209 cycles (wheel 3's
+  // MzX_3 is the last output); the swarm (I + 1)(T P + L) + final = 65 x (6 x 16 + 14) + 2 = 7152.
+  EXPECT_EQ(static_cast<int>(kSetupPrologueSteps.size()), 8);
+  EXPECT_EQ(setup_wheel_steps(), 50);
+  EXPECT_EQ(setup_cycles(), 209);
   EXPECT_EQ(FxConfig::eval_interval, 2 * tva::kHorizon);  // half a horizon step per clock
   EXPECT_EQ(FxConfig::eval_latency, 14);                  // the stages of kEvalStages
-  EXPECT_EQ(c, 7189);
+  EXPECT_EQ(c, 7361);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {
