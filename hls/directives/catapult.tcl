@@ -239,35 +239,35 @@ proc tva_cat_loop {label option value rtl} {
 }
 
 # Initiation intervals. The evaluator takes a particle every ::tva(eval_interval) clocks
-# (cycle_model.hpp iteration_cycles() = P eval_interval + L). The set-up streams the four wheels
-# one clock apart (cycle_model.hpp SET-UP: stage s of wheel i at edge 1 + s + i); that interval
-# is a fixed property of rtl/setup/tva_setup.sv, not a configuration value, and
-# tva_target.tcl has no entry for it.
+# (cycle_model.hpp iteration_cycles() = P eval_interval + L). The set-up is not pipelined: its
+# wheels run one after the other on one product engine (cycle_model.hpp SET-UP: one product per
+# clock), a fixed property of rtl/setup/tva_setup.sv, so tva_target.tcl has no entry for it.
 set tva_ii $::tva(eval_interval)
-set tva_setup_ii 1
+set tva_setup_ii 0
 
 # ---- set-up (rtl/setup/tva_setup.sv, ::tva(setup_cycles) cycles), setup_model() and its parts
-# tva_setup: the wheels stream through one pipeline; every product stage one register
-# (kMulLatency 1); 1/V, exp_small, 1/h, exp_neg and 1/y are their own II-1 units (rtl/arith).
+# tva_setup: the wheels one after the other (wheel body steps 0..37 of cycle_model.hpp), every
+# product one step of the one 36 x 54-bit engine, its narrowing selected by the step; the
+# Newton steps of 1/V, 1/h, 1/y and the 2^f polynomials of the exps are engine steps too.
 tva_cat_loop SETUP_WHEELS -PIPELINE_INIT_INTERVAL $tva_setup_ii \
-  "tva_setup wheel pipeline, wheel i one clock after wheel i-1"
-# tva_fx_recip stage 1 (normalise): the leading-one search is one priority encoder.
-tva_cat_loop LEADING_ONE -UNROLL yes "tva_fx_recip stage 1, priority encoder"
-# tva_fx_recip stages 3..6: each Newton step is two product stages of the 7-stage unit.
-tva_cat_loop NEWTON -UNROLL yes "tva_fx_recip stages 3-6, two stages per Newton step"
-# tva_setup edge 2: the t_prev clamps, beside the wheel pipeline.
-tva_cat_loop CLAMP_TPREV -UNROLL yes "tva_setup edge 2, four clamps"
-# rtl/setup/tva_setup_sca.sv: the SCA warm start of all wheels at edge 3.
-tva_cat_loop SCA_WHEELS -UNROLL yes "tva_setup_sca edge 3, four wheels"
-# tva_setup: G_k, M_m, X_j and MzX_j follow Gamma and Phi down the same wheel stream.
+  "tva_setup wheel body, one engine step per product, wheel i after wheel i-1"
+# tva_setup steps v_normalise / h, y normalisation: the leading-one search is one priority encoder.
+tva_cat_loop LEADING_ONE -UNROLL yes "tva_setup normalise steps, priority encoder"
+# tva_setup: each Newton step is two engine steps (m y; y (2 - m y)).
+tva_cat_loop NEWTON -UNROLL yes "tva_setup Newton steps, two engine steps each"
+# tva_setup: the t_prev clamps (prologue step 0 / wheel step 0).
+tva_cat_loop CLAMP_TPREV -UNROLL yes "tva_setup t_prev clamps"
+# rtl/setup/tva_setup_sca.sv: the SCA warm start of all wheels, one edge after step sca_d.
+tva_cat_loop SCA_WHEELS -UNROLL yes "tva_setup_sca, four wheels"
+# tva_setup: G_k, M_m, X_j and MzX_j after each wheel's body (four engine steps per horizon step).
 tva_cat_loop RESPONSE_WHEELS -PIPELINE_INIT_INTERVAL $tva_setup_ii \
-  "tva_setup wheel pipeline (StGamma + k, StM0 + m, StX0 + j)"
-# tva_setup StGamma + k: G_k = Phi G_{k-1}, one product stage each.
-tva_cat_loop RESPONSE_G -UNROLL yes "tva_setup StGamma + k, one product stage per step"
-# tva_setup StX0 + j: X_j = Phi X_{j-1}, one product stage each.
-tva_cat_loop RESPONSE_X -UNROLL yes "tva_setup StX0 + j, one product stage per step"
-# tva_setup StX0 + 1 + j: g_i X_{j,i} joins the running MzX_j sums as the wheels pass.
-tva_cat_loop RESPONSE_MZ -UNROLL yes "tva_setup StX0 + 1 + j, running sums, wheel 3 rounds"
+  "tva_setup response-form steps 38 .. 38 + 4 H - 1 of each wheel"
+# tva_setup steps 38 + 2k: G_k = Phi G_{k-1}, one engine step each.
+tva_cat_loop RESPONSE_G -UNROLL yes "tva_setup steps 38 + 2k, one engine step per product"
+# tva_setup steps 38 + 2H + 2j: X_j = Phi X_{j-1}, one engine step each.
+tva_cat_loop RESPONSE_X -UNROLL yes "tva_setup steps 38 + 2H + 2j, one engine step per product"
+# tva_setup steps 39 + 2H + 2j: g_i X_{j,i} joins the running MzX_j sums, wheel 3 rounds.
+tva_cat_loop RESPONSE_MZ -UNROLL yes "tva_setup steps 39 + 2H + 2j, running sums, wheel 3 rounds"
 
 # ---- iteration 0 (rtl/swarm/tva_swarm.sv slots 0..P-1 of it = 0, evaluator in init mode)
 # tva_swarm + tva_pso_eval stage 1: particle p enters at slot p (EvalModeInitRandom).
@@ -282,12 +282,12 @@ tva_cat_loop INIT_DIMS -UNROLL yes "tva_eval_move x Dims, stages 1-2"
 tva_cat_loop WARM_SHIFT -UNROLL yes "tva_swarm warm start 0 from the ub read register"
 tva_cat_loop WARM_HOLD -UNROLL yes "tva_swarm warm starts 1-2 (t_prev, SCA held)"
 tva_cat_loop WARM_LOAD -UNROLL yes "tva_swarm u_t2c, EvalModeInitGiven for particles 0-2"
-# tva_pso_eval stages 3-11 and tva_swarm stage 12 (x, v, fb, xb, ub written for every particle
+# tva_pso_eval stages 3-13 and tva_swarm stage 14 (x, v, fb, xb, ub written for every particle
 # of iteration 0). The RTL runs INIT_PARTICLES and INIT_EVAL as one pass of the evaluator.
 tva_cat_loop INIT_EVAL -PIPELINE_INIT_INTERVAL $tva_ii \
-  "tva_pso_eval stages 3-11, tva_swarm stage 12 of iteration 0"
-# tva_swarm stage 12: running gbest in particle order (first particle, then strict <).
-tva_cat_loop GBEST0 -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 12, running gbest"
+  "tva_pso_eval stages 3-13, tva_swarm stage 14 of iteration 0"
+# tva_swarm stage 14: running gbest in particle order (first particle, then strict <).
+tva_cat_loop GBEST0 -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 14, running gbest"
 
 # ---- iterations 1..I (tva_swarm it counter; synchronous gbest)
 # tva_swarm: an iteration is P eval_interval + L slots; the next one starts when the last
@@ -296,31 +296,33 @@ tva_cat_loop ITERATIONS -PIPELINE_INIT_INTERVAL 0 \
   "tva_swarm it / slot counters, ::tva(iteration_cycles) slots per iteration"
 tva_cat_loop ITERATIONS -UNROLL no "tva_swarm it counter, one iteration at a time"
 # tva_swarm slot p: x, v, xb of particle p read one edge earlier (registered RAM reads),
-# tva_pso_eval stages 1-11 (L - 1 register stages) in EvalModeMove.
+# tva_pso_eval stages 1-13 (L - 1 register stages) in EvalModeMove, a particle over eval_interval
+# clocks (two per horizon step).
 tva_cat_loop PARTICLES -PIPELINE_INIT_INTERVAL $tva_ii \
-  "tva_swarm slot p, tva_pso_eval stages 1-11"
+  "tva_swarm slot p, tva_pso_eval stages 1-13"
 tva_cat_loop MOVE_DRAW -UNROLL yes "tva_rng_bank, all lanes in one clock"
 # tva_pso_eval stages 1-2: one tva_eval_move per coordinate (c r, w v, differences | v', x').
 tva_cat_loop MOVE_DIMS -UNROLL yes "tva_eval_move x Dims, stages 1-2"
-# tva_pso_eval stages 3-7: the three steps side by side (tva_eval_c2t x Horizon, stage 3;
-# tva_eval_repair_pass x Horizon per pass, stages 4-6; tva_eval_t2c, written back at stage 7).
-tva_cat_loop REPAIR_STEPS -UNROLL yes "tva_eval_c2t / tva_eval_repair_pass / tva_eval_t2c x Horizon"
+# tva_pso_eval stages 3-7: the steps one after the other, two clocks each (one tva_eval_c2t,
+# stage 3; repair unit A for passes 1 and 2, unit B for pass 3, stages 4-6; tva_eval_t2c and the
+# wheel-pair register, stage 7); unrolled, Catapult shares the units at II eval_interval.
+tva_cat_loop REPAIR_STEPS -UNROLL yes "tva_eval_c2t / tva_eval_repair_pass / tva_eval_t2c, one step per two clocks"
 tva_cat_loop CLAMP -UNROLL yes "tva_eval_c2t box clamp, stage 3"
-# tva_pso_eval stages 4, 5, 6: one tva_eval_repair_pass register stage per pass.
+# tva_pso_eval stages 4, 5, 6: one tva_eval_repair_pass register stage per pass (units A, A, B).
 tva_cat_loop REPAIR_PASS -UNROLL yes "tva_eval_repair_pass, stages 4-6 (one per pass)"
 tva_cat_loop FREE_WHEELS -UNROLL yes "tva_eval_repair_pass, free-wheel flags of all wheels"
 tva_cat_loop MOVE_WHEELS -UNROLL yes "tva_eval_repair_pass, all wheels moved in one stage"
-# rtl/swarm/tva_eval_cost.sv stages 7-11 (five register stages of cost()).
-tva_cat_loop SQUARES -UNROLL yes "tva_eval_cost stage 7 (u^2, du^2) and their sums"
-tva_cat_loop SQUARES_WHEELS -UNROLL yes "tva_eval_cost stage 7, all wheels"
-tva_cat_loop STEPS -UNROLL yes "tva_eval_cost stages 7-10, all steps side by side"
-tva_cat_loop WHEELS -UNROLL yes "tva_eval_cost stages 7-9, all wheels side by side"
-tva_cat_loop LAGS -UNROLL yes "tva_eval_cost stage 7 products G u, M u; stage 8 exact sums"
-# tva_swarm stage 12: compare with fb[p] (read at slot p + L - 2), write x, v and, if better,
+# rtl/swarm/tva_eval_cost.sv stages 8-13 (six register stages of cost(), one wheel pair per clock).
+tva_cat_loop SQUARES -UNROLL yes "tva_eval_cost stage 8 (u^2, du^2) and their sums"
+tva_cat_loop SQUARES_WHEELS -UNROLL yes "tva_eval_cost stage 8, one wheel pair per clock"
+tva_cat_loop STEPS -UNROLL yes "tva_eval_cost stages 8-13, the steps two clocks apart"
+tva_cat_loop WHEELS -UNROLL yes "tva_eval_cost stages 8-10, two wheel pairs one clock apart"
+tva_cat_loop LAGS -UNROLL yes "tva_eval_cost stage 8 products G u, M u; stage 9 exact sums"
+# tva_swarm stage 14: compare with fb[p] (read at slot p + L - 2), write x, v and, if better,
 # fb, xb, ub (u_fb_mem, u_xb_mem, u_ub_mem), one particle per eval_interval clocks.
-tva_cat_loop PBEST -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 12, pbest compare and write"
-# tva_swarm stage 12: the running gbest of the iteration, same stage as the pbest compare.
-tva_cat_loop GBEST -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 12, running gbest"
+tva_cat_loop PBEST -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 14, pbest compare and write"
+# tva_swarm stage 14: the running gbest of the iteration, same stage as the pbest compare.
+tva_cat_loop GBEST -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 14, running gbest"
 
 # ================================================================== memories and registers
 # Every resource named <member>:rsc or <path>.<member>:rsc below the design.

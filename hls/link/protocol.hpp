@@ -52,7 +52,7 @@
 //                        (ReplyCode below), bits 7:4 0
 //   bytes 1..9  tc[4]    18 bits each, signed, LSB 2^-8 Nm (TorqueT), packed LSB first from
 //                        byte 1 bit 0; all zero in a refusal
-// STATUS is known after the set-up (28 cycles), so the board sends SOF, SEQ, LEN and STATUS while
+// STATUS is known after the set-up (hls::setup_cycles()), so the board sends SOF, SEQ, LEN and STATUS while
 // the swarm still runs; only tc and CRC wait for the solve.
 #ifndef TVA_HLS_LINK_PROTOCOL_HPP
 #define TVA_HLS_LINK_PROTOCOL_HPP
