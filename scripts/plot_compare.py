@@ -264,7 +264,7 @@ def panel_resources(axl, axm, report):
     syn = section(report, "synthesis")
     paper_luts = num(report, "paper", "luts", what="the paper's LUT bar")
     axl.set_title("(c) resources: logic", loc="left")
-    axm.set_title("(c) multipliers", loc="left")
+    axm.set_title("(c) resources: 18x18 multipliers", loc="left")
     bars_l, bars_m = [], []
     budget_l = budget_m = dev_l = dev_m = None
     if syn is None:
