@@ -20,7 +20,7 @@ ClosedLoop::ClosedLoop(const Scenario& sc, Allocator& alloc, const VehicleParams
       course_(vp, sc.dlc_entry_x),
       plant_(vp, sc.road()),
       driver_(vp, cp.driver),
-      speed_(vp, cp.speed),
+      drive_(vp, cp.speed, cp.pedal, sc.pedal),
       ref_(vp, cp.ref),
       upper_(vp, cp.upper) {
   sc_.validate();
@@ -57,9 +57,9 @@ bool ClosedLoop::step() {
   r.heading_ref = course_.heading(out.x);
   r.grade = plant_.road().grade_at(out.x);
 
-  // Driver and speed controller.
+  // Driver, and the drive demand (pedal or speed controller).
   r.delta_d = driver_.update(course_, out.x, out.y, out.psi, out.speed, ts);
-  r.tt = speed_.update(sc_.v0(), out.speed, r.grade, ts);
+  r.tt = drive_.update(out.x, out.speed, r.grade, sc_.v0(), ts);
 
   // Reference at time t, then advanced with the driver's steering over the period.
   r.gamma_r = ref_.gamma_r();

@@ -13,6 +13,7 @@
 
 #include "alloc/allocator.hpp"
 #include "control/control_params.hpp"
+#include "control/drive_demand.hpp"
 #include "control/driver.hpp"
 #include "control/reference_model.hpp"
 #include "control/upper_controller.hpp"
@@ -77,7 +78,7 @@ class ClosedLoop {
   DlcCourse course_;
   Plant plant_;
   PreviewDriver driver_;
-  SpeedController speed_;
+  DriveDemand drive_;
   ReferenceModel ref_;
   UpperController upper_;
   Wheels tc_prev_{}, tc_initial_{};

@@ -1,5 +1,8 @@
 #include "metrics.hpp"
 
+#include "alloc/mpc_model.hpp"
+#include "model/tyre.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -32,6 +35,50 @@ double torque_rate_integral(const std::vector<Wheels>& tc, const Wheels& tc0, do
 
 double beta_stability_bound(double mu) { return std::atan(0.02 * mu * kGravity); }
 
+double peak_slip(const VehicleParams& vp, double mu, int wheel) {
+  const TyreParams t = make_tyre(vp, is_front(wheel));
+  const double fz = vp.static_load(wheel);
+  // Grid, then golden-section refinement on the bracket around the best grid point.
+  double best = 0.0, fbest = -1.0;
+  for (int k = 1; k <= 1000; ++k) {
+    const double x = 1e-3 * k;
+    const double f = tyre_fx0(t, mu, fz, x);
+    if (f > fbest) {
+      fbest = f;
+      best = x;
+    }
+  }
+  double a = std::max(0.0, best - 1e-3), b = best + 1e-3;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int k = 0; k < 60; ++k) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (tyre_fx0(t, mu, fz, c) > tyre_fx0(t, mu, fz, d)) {
+      b = d;
+    } else {
+      a = c;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+bool slip_penalty_active(const TraceRow& r, const Wheels& t_prev, double mu,
+                         const VehicleParams& vp) {
+  AllocRequest q;
+  q.kappa = r.kappa;
+  q.fz = r.fz;
+  q.mu = mu;
+  q.v = r.v;
+  q.mz_ref = r.mz_ref;
+  q.tt = r.tt;
+  q.t_prev = t_prev;
+  const MpcModel model(q, vp);
+  const SlipTrajectory x = model.predict(hold(r.tc));
+  for (int i = 0; i < kWheels; ++i) {
+    if (std::abs(x[1][i]) > model.kappa_lim()[i]) return true;
+  }
+  return false;
+}
+
 Metrics compute_metrics(const std::vector<TraceRow>& trace, const Wheels& tc_initial,
                         const DlcCourse& course, const Scenario& sc, const VehicleParams& vp,
                         bool stopped, const std::string& aborted, const BodyOutline& body,
@@ -53,7 +100,11 @@ Metrics compute_metrics(const std::vector<TraceRow>& trace, const Wheels& tc_ini
   m.min_speed_kmh = 1e300;
   m.lanes_passed = true;
   int lane_left = 0;  // first lane section whose lines the CG crossed
+  for (int i = 0; i < kWheels; ++i) m.kappa_peak[i] = peak_slip(vp, sc.mu, i);
+  Wheels t_prev = tc_initial;
   for (const TraceRow& r : trace) {
+    if (slip_penalty_active(r, t_prev, sc.mu, vp)) ++m.slip_penalty_active_steps;
+    t_prev = r.tc;
     const double eb = r.beta - r.beta_r, eg = r.gamma - r.gamma_r;
     e1.push_back(eb * eb + eg * eg);
     const double driver = r.delta - r.delta_f;
@@ -63,6 +114,7 @@ Metrics compute_metrics(const std::vector<TraceRow>& trace, const Wheels& tc_ini
     m.max_abs_e_gamma = std::max(m.max_abs_e_gamma, std::abs(eg));
     for (int i = 0; i < kWheels; ++i) {
       m.max_abs_kappa = std::max(m.max_abs_kappa, std::abs(r.kappa[i]));
+      if (std::abs(r.kappa[i]) > m.kappa_peak[i]) m.spin_time_s[i] += dt;
       const double p = r.te[i] * r.omega[i];
       e_net += p * dt;
       e_drive += std::max(p, 0.0) * dt;
@@ -109,6 +161,8 @@ Metrics compute_metrics(const std::vector<TraceRow>& trace, const Wheels& tc_ini
                                [&](const TraceRow& r) { return r.x >= course.x_exit(); });
   if (!m.reached_exit) m.lanes_passed = false;
   m.yaw_stable = m.max_abs_beta_deg <= m.beta_bound_deg;
+  m.spin_time_max_s = *std::max_element(m.spin_time_s.begin(), m.spin_time_s.end());
+  m.aborted = !aborted.empty() || stopped;
 
   if (!aborted.empty()) {
     m.verdict = "run aborted: " + aborted;

@@ -30,10 +30,27 @@ double torque_rate_integral(const std::vector<Wheels>& tc, const Wheels& tc0, do
 // sideslip back under control. A run is "yaw stable" if |beta| stays inside the bound.
 double beta_stability_bound(double mu);
 
+// Slip at the force peak of wheel i's tyre on friction mu at its static load (the plant's Magic
+// Formula, pure slip): the edge of the tyre's stable range. Past it the tyre gives less force
+// for more slip and the wheel spins up.
+double peak_slip(const VehicleParams& vp, double mu, int wheel);
+
+// DECISION (slip-penalty activity, the same measure for every allocator): in period k the slip
+// penalty of eq. (18) is active if the prediction model of golden/alloc/mpc_model.hpp, set up
+// from that period's request, puts x_i(k+1) under the commanded torques past the dead zone
+// (|x| > kl_i) on some wheel.
+bool slip_penalty_active(const TraceRow& r, const Wheels& t_prev, double mu,
+                         const VehicleParams& vp);
+
 struct Metrics {
   double j1e = 0, j2e = 0, j3e = 0;
   double max_abs_beta_deg = 0;
   double max_abs_kappa = 0;
+  Wheels kappa_peak{};               // peak_slip() of each wheel
+  Wheels spin_time_s{};              // time with |kappa_i| beyond kappa_peak_i (wheel spin)
+  double spin_time_max_s = 0;        // the largest of spin_time_s
+  int slip_penalty_active_steps = 0; // periods with slip_penalty_active()
+  bool aborted = false;              // the run ended before its duration (see verdict)
   double max_abs_e_gamma = 0;        // [rad/s]
   double energy_drive_kj = 0;        // integral sum_i max(Te_i omega_i, 0) dt
   double energy_net_kj = 0;          // integral sum_i Te_i omega_i dt

@@ -218,6 +218,10 @@ Json scenario_json(const Scenario& sc, const DlcCourse& course) {
   j["speed_kmh"] = sc.speed_kmh;
   j["grade"] = sc.grade;
   j["slope_start_x"] = sc.slope_start_x;
+  j["pedal_position"] = sc.pedal.position;
+  j["pedal_torque_nm"] = sc.pedal.position * 4.0 * VehicleParams{}.te_max;
+  j["pedal_from_x"] = sc.pedal.from_x;
+  if (std::isfinite(sc.pedal.to_x)) j["pedal_to_x"] = sc.pedal.to_x;
   j["duration_s"] = sc.duration;
   j["ts"] = sc.ts;
   j["beta_bound_deg"] = beta_stability_bound(sc.mu) * 180.0 / 3.14159265358979323846;
@@ -270,6 +274,17 @@ std::string gets(const Json& o, const char* k) {
   const Json* v = o.find(k);
   return v ? v->as_string() : std::string();
 }
+// "0 0 1.2 0.4": each wheel's time past its tyre's force peak [s]; "-" without the field.
+std::string spin_cell(const Json& a) {
+  const Json* v = a.find("spin_time_s");
+  if (!v || !v->elements()) return "-";
+  std::string s;
+  for (const Json& e : *v->elements()) {
+    if (!s.empty()) s.push_back(' ');
+    s.append(num(e.as_number(), "%.2f"));
+  }
+  return s;
+}
 
 }  // namespace
 
@@ -295,11 +310,24 @@ std::string report_markdown(const Json& report) {
       md << "mu = " << num(get(sc, "mu")) << ", " << num(get(sc, "speed_kmh")) << " km/h, grade "
          << num(100.0 * get(sc, "grade")) << " % from X = " << num(get(sc, "slope_start_x"))
          << " m, yaw-stability bound |beta| <= " << num(get(sc, "beta_bound_deg"), "%.2f")
-         << " deg.\n\n";
+         << " deg";
+      if (get(sc, "pedal_position") > 0.0) {
+        md << "; drive demand from the pedal: " << num(100.0 * get(sc, "pedal_position"), "%.1f")
+           << " % (Tt = " << num(get(sc, "pedal_torque_nm"), "%.0f") << " Nm) from X = "
+           << num(get(sc, "pedal_from_x")) << " m"
+           ;
+        if (sc.find("pedal_to_x")) md << " to " << num(get(sc, "pedal_to_x")) << " m";
+        md << ", the speed controller elsewhere";
+      } else {
+        md << "; drive demand from the speed controller (holds the initial speed)";
+      }
+      md << ". Wheel spin: time with |kappa| past the tyre's force peak (kappa_peak in"
+            " report.json); slip penalty steps: periods in which eq. (18) acts on the command.\n\n";
       md << "| allocator | completed | yaw stable | J1e | J2e | J3e | max abs beta [deg] |"
-            " max abs kappa | drive energy [kJ] | net energy [kJ] | cone hits |"
+            " max abs kappa | wheel spin [s] FL FR RL RR | slip penalty steps |"
+            " drive energy [kJ] | net energy [kJ] | cone hits |"
             " lane excess [m] | max lat. dev. [m] | final speed [km/h] | run time [s] |\n";
-      md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       const Json* al = sc.find("allocators");
       if (!al || !al->members()) continue;
       for (const auto& [an, a] : *al->members()) {
@@ -307,7 +335,8 @@ std::string report_markdown(const Json& report) {
            << " | " << (getb(a, "yaw_stable") ? "yes" : "no") << " | " << num(get(a, "J1e"))
            << " | " << num(get(a, "J2e")) << " | " << num(get(a, "J3e")) << " | "
            << num(get(a, "max_abs_beta_deg"), "%.2f") << " | "
-           << num(get(a, "max_abs_kappa"), "%.3f") << " | "
+           << num(get(a, "max_abs_kappa"), "%.3f") << " | " << spin_cell(a) << " | "
+           << num(get(a, "slip_penalty_active_steps"), "%.0f") << " | "
            << num(get(a, "energy_drive_kj"), "%.1f") << " | "
            << num(get(a, "energy_net_kj"), "%.1f") << " | " << num(get(a, "cone_hits"), "%.0f")
            << " | " << num(get(a, "max_lane_excess_m"), "%.2f") << " | "

@@ -1,5 +1,6 @@
 #include "scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,6 +20,15 @@ void Scenario::validate() const {
     bad("duration must be in (0, 600] s, got " + std::to_string(duration));
   }
   if (!(ts > 0.0 && ts <= 0.1)) bad("ts must be in (0, 0.1] s, got " + std::to_string(ts));
+  if (!(pedal.position >= 0.0 && pedal.position <= 1.0)) {
+    bad("pedal position must be in [0, 1], got " + std::to_string(pedal.position));
+  }
+  if (pedal.active() && !(pedal.from_x < pedal.to_x)) bad("pedal: from_x must be below to_x");
+}
+
+double grip_pedal(double mu, double share, const VehicleParams& vp) {
+  const double p = share * mu * vp.mass * kGravity * vp.r_e / (4.0 * vp.te_max);
+  return std::clamp(p, 0.0, 1.0);
 }
 
 std::vector<Scenario> standard_scenarios() {
@@ -32,7 +42,35 @@ std::vector<Scenario> standard_scenarios() {
   lo.mu = 0.3;
   lo.speed_kmh = 60.0;
   lo.grade = 0.08;
-  return {hi, lo};
+
+  // The paper's critical driving condition (Section 5.2.2, Fig. 5a): on mu = 0.3 "the tire
+  // longitudinal slip ratio spread quickly and the kappa on no-control condition is beyond 0.3,
+  // which means that the ground cannot provide enough static friction force for tire", with
+  // Tt "from driver pedal command" (eq. (14)) and "an initial velocity of about 60 km/h".
+  // DECISION: the driver presses the pedal just before the lane change (X = 60 m, the course
+  // enters it at 70 m) to the position that asks for all the traction the road gives the car on
+  // the flat, mu M g Re (1,160 Nm on mu = 0.3), and holds it through the lane change up to the
+  // slope (X = 200 m), then holds the speed reached. Spread evenly, that is 290 Nm a wheel
+  // against the 242 Nm a statically loaded rear wheel can carry (mu Fz Re), and the lane change
+  // takes load off the inner wheels: the even split spins a wheel, an allocation that follows
+  // the loads need not. The pedal is set by the road, not by any allocator's result.
+  Scenario tr = lo;
+  tr.name = "dlc_mu0.3_60kmh_traction";
+  tr.pedal.position = grip_pedal(tr.mu, 1.0);
+  tr.pedal.from_x = 60.0;
+  tr.pedal.to_x = tr.slope_start_x;
+
+  // Section 5.2.1, Fig. 3: on mu = 0.8 "the vehicle begin climbing at 10 s, the vehicle velocity
+  // will be reduced and the motor torque begin to increase for overcoming the influence of
+  // slope ... the motor torque keep close to saturation because of the effort of the control
+  // input constraints". DECISION: the driver climbs the 17 % grade (from X = 200 m, reached at
+  // about 9 s) on 90 % pedal: 1,800 Nm, 450 Nm a wheel on average against Te_max = 500 Nm, so
+  // the yaw moment of the upper controller pushes the outer wheels into saturation.
+  Scenario cl = hi;
+  cl.name = "dlc_mu0.8_80kmh_climb";
+  cl.pedal.position = 0.9;
+  cl.pedal.from_x = cl.slope_start_x;
+  return {hi, lo, tr, cl};
 }
 
 Scenario scenario_by_name(std::string_view name) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "alloc/mpc_config.hpp"
+#include "control/drive_demand.hpp"
 #include "plant/plant.hpp"
 
 namespace tva {
@@ -19,6 +20,8 @@ struct Scenario {
   double duration = 15.0;       // [s] (Section 5.1)
   double ts = MpcConfig{}.ts;   // control period [s] (Section 5.1)
   double dlc_entry_x = 70.0;    // [m] (Section 5.2: 0-70 m straight)
+  // The driver's pedal (eq. (14)); position 0: the speed controller holds speed_kmh throughout.
+  PedalProfile pedal{};
 
   double v0() const { return speed_kmh / 3.6; }
   int steps() const;
@@ -27,8 +30,15 @@ struct Scenario {
   void validate() const;
 };
 
-// "dlc_mu0.8_80kmh" (mu 0.8, 80 km/h, 17 % grade) and "dlc_mu0.3_60kmh" (mu 0.3, 60 km/h, 8 %).
+// The paper's runs of Section 5.2 and its critical driving condition (scenario.cpp):
+//   "dlc_mu0.8_80kmh"           mu 0.8, 80 km/h, 17 % grade, speed held
+//   "dlc_mu0.3_60kmh"           mu 0.3, 60 km/h, 8 % grade, speed held
+//   "dlc_mu0.3_60kmh_traction"  mu 0.3, 60 km/h, the pedal at the road's grip through the lane change
+//   "dlc_mu0.8_80kmh_climb"     mu 0.8, 80 km/h, 17 % grade climbed on the pedal near saturation
 std::vector<Scenario> standard_scenarios();
+// The pedal position whose demand p x 4 Te_max equals the traction the road can give the whole
+// car on the flat, mu M g Re, times `share` (clamped to [0, 1]).
+double grip_pedal(double mu, double share, const VehicleParams& vp = {});
 // Throws std::invalid_argument with the list of names for an unknown name.
 Scenario scenario_by_name(std::string_view name);
 

@@ -49,6 +49,16 @@ Json metrics_json(const Metrics& m) {
   j["J3e"] = m.j3e;
   j["max_abs_beta_deg"] = m.max_abs_beta_deg;
   j["max_abs_kappa"] = m.max_abs_kappa;
+  Json kp = Json::array(), st = Json::array();
+  for (int i = 0; i < kWheels; ++i) {
+    kp.push_back(m.kappa_peak[i]);
+    st.push_back(m.spin_time_s[i]);
+  }
+  j["kappa_peak"] = kp;
+  j["spin_time_s"] = st;
+  j["spin_time_max_s"] = m.spin_time_max_s;
+  j["slip_penalty_active_steps"] = m.slip_penalty_active_steps;
+  j["aborted"] = m.aborted;
   j["completed"] = m.completed;
   j["verdict"] = m.verdict;
   j["yaw_stable"] = m.yaw_stable;

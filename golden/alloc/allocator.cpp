@@ -46,12 +46,6 @@ void validate(const AllocRequest& r, const VehicleParams& p) {
   require_finite("tt", r.tt);
   for (int i = 0; i < kWheels; ++i) require_finite(wheel_field("t_prev", i), r.t_prev[i]);
 
-  for (int i = 0; i < kWheels; ++i) {
-    if (std::abs(r.kappa[i]) > kRequestMaxAbsKappa) {
-      out_of_range(wheel_field("kappa", i), r.kappa[i],
-                   "[-" + fmt(kRequestMaxAbsKappa) + ", " + fmt(kRequestMaxAbsKappa) + "]");
-    }
-  }
   const double fz_max = kRequestMaxLoadFactor * p.heaviest_static_load();
   for (int i = 0; i < kWheels; ++i) {
     if (r.fz[i] < 0.0 || r.fz[i] > fz_max) {

@@ -50,12 +50,17 @@ class BadRequest : public std::invalid_argument {
 // wheel load is no estimate a vehicle on four wheels can produce.
 inline constexpr double kRequestMaxLoadFactor = 4.0;  // x max_i static_load(i)
 inline constexpr double kRequestMuMax = 2.0;          // mu in (0, kRequestMuMax]
-inline constexpr double kRequestMaxAbsKappa = 5.0;    // |kappa| <= 5 (a wheel spinning at 6 V/Re)
+// A spinning wheel is a state of the car, not a bad request: any finite slip is valid. DECISION:
+// the allocators see the measured slip saturated to +-kRequestKappaSat, the range of the serial
+// protocol's slip field (hls/link/protocol.hpp, 15 bits of 2^-16): a wheel past +-0.25 is far
+// beyond the force peak of any tyre (0.04-0.15), and the slip penalty of eq. (18) acts on it in
+// full whatever the exact value.
+inline constexpr double kRequestKappaSat = 0.25;
 
 // Throws BadRequest unless every field of `r` is finite and within its physical range:
 //   every field finite; v > 0 (below kModelMinSpeed in mpc_config.hpp the MPC model uses that
 //   speed, because eq. (9) divides by V); 0 <= fz <= kRequestMaxLoadFactor x heaviest static
-//   load; 0 < mu <= kRequestMuMax; |kappa| <= kRequestMaxAbsKappa.
+//   load; 0 < mu <= kRequestMuMax. kappa may be any finite value (saturated by the models).
 // tt, mz_ref and t_prev may be any finite value: tt beyond +-4 Te_max is clamped (status
 // kTotalClamped), t_prev beyond +-Te_max is clamped where an allocator uses it.
 void validate(const AllocRequest& r, const VehicleParams& p);

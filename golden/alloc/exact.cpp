@@ -67,28 +67,38 @@ double sum_constraint(unsigned n, const double* z, double* grad, void* data) {
 // conditions to roundoff where quasi-Newton SLSQP stalls on the flat directions of the cost
 // (front/rear and diagonal splits, curvature ~ r0 + s0 against q for the yaw direction).
 // Largest violation of the optimality conditions over the horizon steps: per step, the gradient
-// of a wheel that can go down minus that of a wheel that can go up.
+// of a wheel that can go down minus that of a wheel that can go up, relative to that step's
+// largest gradient (1e-5 of it, plus 1e-9 per Nm: a step whose multiplier is near zero has small
+// gradients and is judged on their own scale, not on a larger step's).
 double kkt_spread(const MpcModel& m, const Plan& u, double te_max) {
   Plan g;
   m.cost_grad(u, g);
   double worst = 0.0;
   for (int j = 0; j < kHorizon; ++j) {
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    double gmax = 0.0;
     for (int i = 0; i < kWheels; ++i) {
+      gmax = std::max(gmax, std::abs(g[j][i]));
       if (u[j][i] < te_max - 1e-9) hi = std::min(hi, g[j][i]);
       if (u[j][i] > -te_max + 1e-9) lo = std::max(lo, g[j][i]);
     }
-    if (std::isfinite(lo) && std::isfinite(hi)) worst = std::max(worst, lo - hi);
+    if (std::isfinite(lo) && std::isfinite(hi)) worst = std::max(worst, (lo - hi) / (1e-5 * gmax + 1e-9));
   }
   return worst;
 }
+
+// At most this many Newton steps: each lands on the optimum of its face; a step that crosses a
+// dead-zone edge (steep where a wheel is past its friction limit, mpc_model.hpp's secant
+// stiffness) needs the next one on the new face.
+constexpr int kNewtonPasses = 8;
+constexpr int kNewtonHalvings = 6;  // step lengths alpha, alpha / 2, .., alpha / 32
 
 Plan newton_polish(const MpcModel& m, const Plan& u0, double te_max) {
   constexpr double kBoundTol = 1e-9;  // [Nm]
   constexpr double kStep = 1e-3;      // [Nm] finite-difference step for H
   Plan u = u0;
   double f = m.cost(u);
-  for (int pass = 0; pass < 3; ++pass) {
+  for (int pass = 0; pass < kNewtonPasses; ++pass) {
     Plan g;
     m.cost_grad(u, g);
     std::array<int, kVars> free_idx{};
@@ -134,16 +144,23 @@ Plan newton_polish(const MpcModel& m, const Plan& u0, double te_max) {
       if (d > 0.0) alpha = std::min(alpha, (te_max - t) / d);
       if (d < 0.0) alpha = std::min(alpha, (-te_max - t) / d);
     }
-    Plan cand = u;
-    for (int r = 0; r < nf; ++r) cand[free_idx[r] / kWheels][free_idx[r] % kWheels] += alpha * sol(r);
     // Near the optimum the change of J falls below the rounding of J itself (J ~ 1e3-1e4, a
     // step of 1e-5 Nm changes it by ~1e-12): judge by J within its rounding, and by the spread
-    // of the gradient over the free wheels of each step (zero at the optimum, eq. KKT).
-    const double fc = m.cost(cand);
-    if (!(fc <= f + 1e-13 * std::abs(f))) break;
-    if (!(kkt_spread(m, cand, te_max) < kkt_spread(m, u, te_max))) break;
-    u = cand;
-    f = std::min(f, fc);
+    // of the gradient over the free wheels of each step (zero at the optimum, eq. KKT). A step
+    // across a dead-zone edge (the Hessian changes there) is halved until it is accepted.
+    const double spread = kkt_spread(m, u, te_max);
+    bool taken = false;
+    for (int half = 0; half < kNewtonHalvings && !taken; ++half, alpha *= 0.5) {
+      Plan cand = u;
+      for (int r = 0; r < nf; ++r) cand[free_idx[r] / kWheels][free_idx[r] % kWheels] += alpha * sol(r);
+      const double fc = m.cost(cand);
+      if (!(fc <= f + 1e-13 * std::abs(f))) continue;
+      if (!(kkt_spread(m, cand, te_max) < spread)) continue;
+      u = cand;
+      f = std::min(f, fc);
+      taken = true;
+    }
+    if (!taken) break;
   }
   return u;
 }
@@ -241,8 +258,11 @@ ExactResult ExactSolver::solve(const MpcModel& m, const std::vector<Plan>& extra
   // Finish on the active face with Newton steps (see newton_polish).
   Plan polished = newton_polish(m, best.plan, p_.te_max);
   repair_plan(polished, tt, p_.te_max);
+  // Kept when J is no higher within its rounding (the polish's own test) and the optimality
+  // conditions hold better.
   const double fp = m.cost(polished);
-  if (fp < best.cost) {
+  if (fp < best.cost || (fp <= best.cost + 1e-13 * std::abs(best.cost) &&
+                         kkt_spread(m, polished, p_.te_max) < kkt_spread(m, best.plan, p_.te_max))) {
     best.cost = fp;
     best.plan = polished;
   }

@@ -37,10 +37,17 @@ inline constexpr int kHorizon = 3;
 // 0 < v < kModelMinSpeed are answered with the model at kModelMinSpeed (validate() rejects v <= 0).
 inline constexpr double kModelMinSpeed = 1.0;
 
+// Stiffness Ck of the prediction model (mpc_model.hpp, DECISION "secant stiffness").
+enum class SlipStiffness {
+  kZeroSlip,  // Ck = Kx of eq. (10), the tyre's slope at zero slip, whatever the measured slip
+  kSecant,    // Ck = min(Kx, mu Fz / |kappa|): the secant of the saturating tyre at the measured slip
+};
+
 struct MpcConfig {
   int horizon = kHorizon;   // p = m = 3 (eq. (25)); the model rejects any other value
   double ts = 0.01;         // control period [s] (Section 5.1)
   MpcWeights w{};
+  SlipStiffness stiffness = SlipStiffness::kSecant;
 };
 
 // Tuned with tb/bench/tva_alloc_quality on the realistic instances of golden/alloc/quality.hpp

@@ -52,9 +52,15 @@ MpcModel::MpcModel(const AllocRequest& r, const VehicleParams& p, const MpcConfi
   const double quarter_mv = 0.25 * p.mass * v_;
   inv_kmax_ = 1.0 / p.kappa_max;
   for (int i = 0; i < kWheels; ++i) {
-    ck_[i] = slip_stiffness_eq10(r.fz[i], tyre);
+    const double kx = slip_stiffness_eq10(r.fz[i], tyre);
+    kappa_[i] = std::clamp(r.kappa[i], -kRequestKappaSat, kRequestKappaSat);
+    ck_[i] = kx;
+    if (c.stiffness == SlipStiffness::kSecant && kx > 0.0 &&
+        std::abs(kappa_[i]) * kx > r.mu * r.fz[i]) {
+      ck_[i] = r.mu * r.fz[i] / std::abs(kappa_[i]);
+    }
     klim_[i] = slip_limit(r.fz[i], r.mu, p, tyre);
-    a_[i] = (p.r_e * p.r_e / (p.j_wheel * v_) + (r.kappa[i] + 1.0) / quarter_mv) * ck_[i];
+    a_[i] = (p.r_e * p.r_e / (p.j_wheel * v_) + (kappa_[i] + 1.0) / quarter_mv) * ck_[i];
     const double at = a_[i] * c.ts;
     phi_[i] = std::exp(-at);
     // b (1 - exp(-a Ts)) / a, written with expm1 so that it stays accurate as a Ts -> 0.
@@ -66,7 +72,7 @@ MpcModel::MpcModel(const AllocRequest& r, const VehicleParams& p, const MpcConfi
 
 SlipTrajectory MpcModel::predict(const Plan& u) const {
   SlipTrajectory x;
-  x[0] = r_.kappa;
+  x[0] = kappa_;
   for (int j = 0; j < kHorizon; ++j) {
     for (int i = 0; i < kWheels; ++i) x[j + 1][i] = phi_[i] * x[j][i] + gamma_[i] * u[j][i];
   }
@@ -89,7 +95,7 @@ double MpcModel::eval(const Plan& u, Plan* grad, CostTerms* terms) const {
   const MpcWeights& w = c_.w;
   const double mzr = r_.mz_ref / kTorqueScale;
   double tracking = 0.0, energy = 0.0, rate = 0.0, slip = 0.0, terminal = 0.0;
-  Wheels x = r_.kappa;
+  Wheels x = kappa_;
   Wheels prev{};
   for (int i = 0; i < kWheels; ++i) prev[i] = t_prev_[i] / kTorqueScale;
   // dJ/dx_i(k+j), j = 1..3, for the backward (adjoint) pass of the gradient.

@@ -112,6 +112,7 @@ class MpcModel {
   double b() const { return b_; }                   // [1/(N m s)]
   const Wheels& phi() const { return phi_; }        // [-]
   const Wheels& gamma() const { return gamma_; }    // [1/(N m)]
+  const Wheels& kappa0() const { return kappa_; }   // x(k): the measured slip, saturated [-]
 
  private:
   template <bool kGrad>
@@ -129,6 +130,7 @@ class MpcModel {
   Wheels g_{};        // (d/2) side_i Ck_i / kTorqueScale: kNm of Mz per unit slip
   Wheels p_term_{};   // terminal weight per wheel
   Wheels klim_{};
+  Wheels kappa_{};    // measured slip, saturated to +-kRequestKappaSat (x(k) of the prediction)
   double inv_kmax_ = 0.0;
 };
 

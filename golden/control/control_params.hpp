@@ -65,11 +65,19 @@ struct SpeedParams {
   double grade_time_constant = 0.5;  // [s]
 };
 
+// Driver's pedal (golden/control/drive_demand.hpp).
+struct PedalParams {
+  // First-order lag from the pedal position to the demand Tt [s]. DECISION: 0.2 s, a quick
+  // foot: the paper gives none; the motors' own lag (eq. (12)) is the plant's and comes after.
+  double time_constant = 0.2;
+};
+
 struct ControlParams {
   RefModelParams ref{};
   UpperParams upper{};
   DriverParams driver{};
   SpeedParams speed{};
+  PedalParams pedal{};
 };
 
 }  // namespace tva

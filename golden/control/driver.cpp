@@ -35,6 +35,13 @@ double SpeedController::feed_forward(double v, double grade) const {
   return vp_.r_e * f;
 }
 
+void SpeedController::take_over(double tt, double v, double grade) {
+  grade_ = grade;
+  const double ff = sp_.feed_forward ? feed_forward(v, grade_) : 0.0;
+  const double k = vp_.r_e * vp_.mass * sp_.ki;
+  integral_ = k > 0.0 ? std::clamp((tt - ff) / k, -sp_.integral_max, sp_.integral_max) : 0.0;
+}
+
 double SpeedController::update(double v_ref, double v, double grade, double dt) {
   const double e = v_ref - v;
   // Exact discretisation of the first-order lag on the grade.

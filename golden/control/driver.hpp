@@ -64,6 +64,9 @@ class SpeedController {
   double update(double v_ref, double v, double grade, double dt);
   double feed_forward(double v, double grade) const;
   double tt_max() const { return 4.0 * vp_.te_max; }
+  // Bumpless take-over at speed v (the speed error is zero there): the grade filter set to the
+  // grade and the integral to the value that makes the next output tt (within the clamp).
+  void take_over(double tt, double v, double grade);
 
  private:
   VehicleParams vp_;

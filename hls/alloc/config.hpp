@@ -155,7 +155,11 @@ struct FxConfigT {
                           cfg::int_bits(4 * kVp.te_max) + 1, true, AC_RND, AC_SAT>;
   static_assert(TorqueT::width - TorqueT::i_width == torque_frac_bits);
   static_assert(TotalT::width - TotalT::i_width == torque_frac_bits);
-  static_assert(cfg::pow2(KappaT::i_width - 1) > kRequestMaxAbsKappa);
+  static_assert(cfg::pow2(KappaT::i_width - 1) > kRequestKappaSat);
+  // Saturation of the measured slip (allocator.hpp kRequestKappaSat): the largest pattern below
+  // +kRequestKappaSat, and -kappa_sat_raw - 1 = -kRequestKappaSat exactly (two's complement,
+  // as the protocol's 15-bit slip field, hls/link/protocol.hpp).
+  static constexpr long long kappa_sat_raw = cfg::raw_of<KappaT>(kRequestKappaSat) - 1;
   static_assert(cfg::pow2(MuT::i_width) > kRequestMuMax);
   using StatusT = ac_int<2, false>;  // AllocStatus: 0 ok, 1 total clamped
 

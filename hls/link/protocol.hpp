@@ -79,6 +79,9 @@ struct WireField {
 };
 using Cfg = FxConfig;
 inline constexpr WireField kKappaField{15, true, Cfg::KappaT::width};
+// The slip field holds exactly the request's saturated slip range (csim_allocator.hpp
+// quantise_request, allocator.hpp kRequestKappaSat).
+static_assert(Cfg::kappa_sat_raw == (1LL << (kKappaField.bits - 1)) - 1);
 inline constexpr WireField kFzField{17, false, Cfg::FzT::width};
 inline constexpr WireField kMuField{17, false, Cfg::MuT::width};
 inline constexpr WireField kSpeedField{16, false, Cfg::SpeedT::width};

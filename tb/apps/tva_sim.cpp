@@ -23,13 +23,18 @@ int run(int argc, char** argv) {
                 "allocator, plant) and prints the metrics of eqs. (26)-(28) and the verdicts.\n"
                 "Start from a named scenario and/or set the road and speed yourself.");
   p.flag("help", "this text");
-  p.option("scenario", "NAME", "dlc_mu0.8_80kmh or dlc_mu0.3_60kmh (default: custom, mu 0.8, "
-                               "80 km/h, flat)");
+  p.option("scenario", "NAME", "dlc_mu0.8_80kmh, dlc_mu0.3_60kmh, dlc_mu0.3_60kmh_traction or "
+                               "dlc_mu0.8_80kmh_climb (default: custom, mu 0.8, 80 km/h, flat)");
   p.option("mu", "MU", "road friction coefficient (0, 1.5]");
   p.option("speed-kmh", "V", "initial and target speed [km/h]");
   p.option("grade", "G", "grade after the slope start, tan(theta) (0.17 = 17 %)");
   p.option("slope-start", "X", "X position where the grade begins [m] (default 200)");
   p.option("duration", "T", "simulated time [s] (default 15)");
+  p.option("pedal", "P", "driver's pedal position in [0, 1] (drive demand P x 4 Te_max; 0: the "
+                         "speed controller holds the speed)");
+  p.option("pedal-grip", "S", "pedal position asking S times the road's traction mu M g Re");
+  p.option("pedal-from", "X", "X position where the pedal is pressed [m] (default 0)");
+  p.option("pedal-to", "X", "X position where the pedal is released [m] (default: never)");
   p.option("allocator", "NAME",
            "none, sca, mpc_golden (default), mpc_exact, mpc_csim (fixed-point C simulation), "
            "mpc_rtl_core (the Verilated RTL top, when built), mpc_rtl (the Verilated board over "
@@ -54,7 +59,15 @@ int run(int argc, char** argv) {
   if (auto v = p.num("grade", -0.6, 0.6)) sc.grade = *v;
   if (auto v = p.num("slope-start", -1e6, 1e6)) sc.slope_start_x = *v;
   if (auto v = p.num("duration", 0.01, 600.0)) sc.duration = *v;
-  if (!p.has("scenario") && (p.has("mu") || p.has("speed-kmh") || p.has("grade"))) {
+  if (p.has("pedal") && p.has("pedal-grip")) {
+    throw std::runtime_error("--pedal and --pedal-grip exclude each other");
+  }
+  if (auto v = p.num("pedal", 0.0, 1.0)) sc.pedal.position = *v;
+  if (auto v = p.num("pedal-grip", 0.0, 10.0)) sc.pedal.position = grip_pedal(sc.mu, *v);
+  if (auto v = p.num("pedal-from", -1e6, 1e6)) sc.pedal.from_x = *v;
+  if (auto v = p.num("pedal-to", -1e6, 1e6)) sc.pedal.to_x = *v;
+  if (!p.has("scenario") && (p.has("mu") || p.has("speed-kmh") || p.has("grade") ||
+                             p.has("pedal") || p.has("pedal-grip"))) {
     sc.name = "custom";
   }
   sc.validate();
@@ -103,6 +116,10 @@ int run(int argc, char** argv) {
   std::printf("  J1e %.6g  J2e %.6g  J3e %.6g\n", m.j1e, m.j2e, m.j3e);
   std::printf("  max|beta| %.2f deg  max|kappa| %.3f  max|e_gamma| %.3f rad/s\n",
               m.max_abs_beta_deg, m.max_abs_kappa, m.max_abs_e_gamma);
+  std::printf("  wheel spin (|kappa| past the force peak %.3f / %.3f front / rear) FL %.2f FR %.2f "
+              "RL %.2f RR %.2f s;  slip penalty active in %d periods\n",
+              m.kappa_peak[0], m.kappa_peak[2], m.spin_time_s[0], m.spin_time_s[1],
+              m.spin_time_s[2], m.spin_time_s[3], m.slip_penalty_active_steps);
   std::printf("  energy drive %.1f kJ  net %.1f kJ\n", m.energy_drive_kj, m.energy_net_kj);
   std::printf("  cone hits %d  lane excess %.2f m  max lateral dev %.2f m  max heading err "
               "%.1f deg\n",

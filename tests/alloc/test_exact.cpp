@@ -114,7 +114,7 @@ TEST(Exact, FeasibleAndKkt) {
         if (!at_hi) hi = std::min(hi, g[j][i]);  // can go up
         if (!at_lo) lo = std::max(lo, g[j][i]);  // can go down
       }
-      EXPECT_LE(lo, hi + tol) << "step " << j;
+      EXPECT_LE(lo, hi + tol) << "step " << j << " kappa " << r.kappa[0] << " " << r.kappa[1] << " " << r.kappa[2] << " " << r.kappa[3] << " mu " << r.mu << " plan " << res.plan[j][0] << " " << res.plan[j][1] << " " << res.plan[j][2] << " " << res.plan[j][3];
       ++checked;
     }
   }

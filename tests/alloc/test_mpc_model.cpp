@@ -226,15 +226,15 @@ TEST(MpcModel, HandComputedCosts) {
     EXPECT_EQ(m.t_prev()[0], p.te_max);
     EXPECT_NEAR(m.cost_terms(hold({500, 250, 250, 250})).rate, 0.0, 1e-15);
   }
-  // Slip dead zone: x(k) = 20 kl on one wheel (a spinning wheel), zero torque: x decays as
+  // Slip dead zone: x(k) = 2.5 kl on one wheel (a spinning wheel), zero torque: x decays as
   // phi^j and costs w_slip E_j^2 with E_j = x_j / kl - 1 while above kl (here kl = kappa_max:
   // mu = 2 puts mu Fz / Kx above it).
   {
     AllocRequest s = request_at(1.0, 20.0, kRequestMuMax, 0.0, p);
-    s.kappa = {20 * p.kappa_max, 0, 0, 0};
+    s.kappa = {2.5 * p.kappa_max, 0, 0, 0};
     const MpcModel m(s, p, c);
     ASSERT_EQ(m.kappa_lim()[0], p.kappa_max);
-    double slip = 0.0, x = 20 * p.kappa_max;
+    double slip = 0.0, x = 2.5 * p.kappa_max;
     for (int j = 0; j < kHorizon; ++j) {
       x *= m.phi()[0];
       const double e = std::max(0.0, x / p.kappa_max - 1.0);
@@ -242,6 +242,34 @@ TEST(MpcModel, HandComputedCosts) {
     }
     EXPECT_NEAR(m.cost_terms(hold({0, 0, 0, 0})).slip, c.w.w_slip * slip, 1e-9);
   }
+}
+
+// DECISION "secant stiffness" (mpc_model.hpp): below the linear tyre's friction limit
+// (|kappa| Kx <= mu Fz) Ck is eq. (10)'s Kx; past it, mu Fz / |kappa|, continuous at the limit,
+// and the slip limit of the penalty stays mu Fz / Kx.
+TEST(MpcModel, SecantStiffnessPastTheFrictionLimit) {
+  const VehicleParams p;
+  const TyreParams t{};
+  AllocRequest r = request_at(1.0, 16.7, 0.3, 0.0, p);
+  const double kx = slip_stiffness_eq10(r.fz[2], t);
+  const double edge = r.mu * r.fz[2] / kx;
+  for (double k : {0.0, 0.5 * edge, edge, 1.5 * edge, 0.1, -0.1, kRequestKappaSat, 3.0}) {
+    r.kappa = {0.0, 0.0, k, 0.0};
+    const MpcModel m(r, p);
+    const double ka = std::min(std::abs(k), kRequestKappaSat);
+    const double want = ka * kx > r.mu * r.fz[2] ? r.mu * r.fz[2] / ka : kx;
+    EXPECT_NEAR(m.ck()[2], want, 1e-9 * kx) << k;
+    EXPECT_LE(m.ck()[2], kx);
+    EXPECT_NEAR(m.kappa_lim()[2], std::min(p.kappa_max, edge), 1e-15);
+    EXPECT_EQ(m.ck()[0], slip_stiffness_eq10(r.fz[0], t));
+  }
+  // The zero-slip variant keeps Kx.
+  MpcConfig zs;
+  zs.stiffness = SlipStiffness::kZeroSlip;
+  r.kappa = {0.0, 0.0, 0.2, 0.0};
+  EXPECT_EQ(MpcModel(r, p, zs).ck()[2], kx);
+  // Past the limit the model's slip responds more to torque: the wheel looks as soft as it is.
+  EXPECT_GT(MpcModel(r, p).gamma()[2], MpcModel(r, p, zs).gamma()[2]);
 }
 
 TEST(MpcModel, YawMomentSigns) {

@@ -7,6 +7,7 @@
 
 #include "alloc/allocator.hpp"
 #include "alloc/mpc_allocators.hpp"
+#include "alloc/mpc_model.hpp"
 #include "alloc_test_util.hpp"
 
 namespace tva {
@@ -110,18 +111,45 @@ TEST(Validate, FrictionRange) {
   }
 }
 
-TEST(Validate, SlipRange) {
+// A spinning wheel is a state of the car: any finite slip is a valid request, and every
+// allocator answers it within the box and with the sum.
+TEST(Validate, AnyFiniteSlipAccepted) {
   const VehicleParams p;
   for (int i = 0; i < kWheels; ++i) {
-    for (double k : {kRequestMaxAbsKappa + 1e-9, -kRequestMaxAbsKappa - 1e-9}) {
+    for (double k : {kRequestKappaSat, -kRequestKappaSat, 5.03, -7.5, 1e6, -1e300}) {
       AllocRequest r = test::nominal_request(p);
       r.kappa[i] = k;
-      expect_rejected(r, std::string("kappa[") + kWheelNames[i] + "]");
+      EXPECT_NO_THROW(validate(r, p)) << "kappa[" << kWheelNames[i] << "] = " << k;
+      for (const char* name : {"none", "sca", "mpc_golden", "mpc_exact"}) {
+        auto a = make_allocator(name, p);
+        const AllocResponse resp = a->allocate(r);
+        double sum = 0.0;
+        for (double t : resp.tc) {
+          EXPECT_LE(std::abs(t), p.te_max + 1e-9) << name;
+          sum += t;
+        }
+        EXPECT_NEAR(sum, clamp_total(r.tt, p).tt, 1e-6) << name << " kappa " << k;
+      }
     }
-    AllocRequest r = test::nominal_request(p);
-    r.kappa[i] = -kRequestMaxAbsKappa;
-    EXPECT_NO_THROW(validate(r, p));
   }
+}
+
+// The models see the measured slip saturated to +-kRequestKappaSat: beyond it the request
+// gives the same model as at the bound.
+TEST(Validate, SlipSaturatedByTheModel) {
+  const VehicleParams p;
+  AllocRequest a = test::nominal_request(p), b = a;
+  a.kappa = {0.4, -3.0, kRequestKappaSat, 1e9};
+  b.kappa = {kRequestKappaSat, -kRequestKappaSat, kRequestKappaSat, kRequestKappaSat};
+  const MpcModel ma(a, p), mb(b, p);
+  for (int i = 0; i < kWheels; ++i) {
+    EXPECT_EQ(ma.kappa0()[i], mb.kappa0()[i]);
+    EXPECT_EQ(ma.phi()[i], mb.phi()[i]);
+    EXPECT_EQ(ma.gamma()[i], mb.gamma()[i]);
+    EXPECT_EQ(ma.ck()[i], mb.ck()[i]);
+  }
+  const Plan u = hold({100.0, 200.0, 150.0, 50.0});
+  EXPECT_EQ(ma.cost(u), mb.cost(u));
 }
 
 TEST(Validate, AnyFiniteTotalYawAndPreviousTorqueAccepted) {

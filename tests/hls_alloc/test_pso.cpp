@@ -174,7 +174,7 @@ TEST(FxPso, AdapterRejectsBadRequests) {
   EXPECT_NO_THROW(fx.allocate(good));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<AllocRequest> bad(9, good);
+  std::vector<AllocRequest> bad(8, good);
   bad[0].kappa[2] = nan;
   bad[1].v = 0.0;
   bad[2].v = -3.0;
@@ -183,8 +183,17 @@ TEST(FxPso, AdapterRejectsBadRequests) {
   bad[5].mu = 0.0;
   bad[6].mu = 2.5;
   bad[7].tt = inf;
-  bad[8].kappa[0] = 6.0;
   for (std::size_t k = 0; k < bad.size(); ++k) EXPECT_THROW(fx.allocate(bad[k]), BadRequest) << k;
+  // A spinning wheel is valid input: saturated to the protocol's slip range, not refused.
+  AllocRequest spin = good, at_sat = good;
+  spin.kappa = {6.0, -40.0, kRequestKappaSat, 0.3};
+  at_sat.kappa = {kRequestKappaSat, -kRequestKappaSat, kRequestKappaSat, kRequestKappaSat};
+  const FxRequest qs = quantise_request<FxConfig>(spin), qa = quantise_request<FxConfig>(at_sat);
+  for (int i = 0; i < kWheels; ++i) EXPECT_EQ(to_raw(qs.kappa[i]), to_raw(qa.kappa[i])) << i;
+  EXPECT_EQ(to_raw(qs.kappa[0]), static_cast<std::uint64_t>(FxConfig::kappa_sat_raw));
+  CsimAllocator a, b;
+  const AllocResponse ra = a.allocate(spin), rb = b.allocate(at_sat);
+  EXPECT_EQ(ra.tc, rb.tc);
 }
 
 }  // namespace

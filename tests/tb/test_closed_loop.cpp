@@ -109,20 +109,22 @@ TEST(ClosedLoop, RecordsRequestsThatValidate) {
   }
 }
 
-TEST(ClosedLoop, EndsGracefullyWhenTheAllocatorRefusesARequest) {
-  // A driver with a 0.5 s preview on mu = 0.3 with sca: a rear wheel spins up beyond
-  // |kappa| = 5, which validate() refuses. The run ends there instead of throwing.
+TEST(ClosedLoop, AWheelSpinningUpIsAStateNotAnEnd) {
+  // A driver with a 0.5 s preview on mu = 0.3 with sca: a rear wheel spins up far beyond the
+  // slip the protocol carries (kRequestKappaSat). The run goes on to its duration, every
+  // request stays valid, and the metrics count the spin.
   ControlParams cp{};
   cp.driver.preview_time = 0.5;
   const Scenario sc = scenario_by_name("dlc_mu0.3_60kmh");
   RunResult r;
   ASSERT_NO_THROW(r = run_one(sc, "sca", PsoConfig{}, cp, true));
-  ASSERT_FALSE(r.aborted.empty());
-  EXPECT_NE(r.aborted.find("kappa"), std::string::npos) << r.aborted;
-  EXPECT_LT(static_cast<int>(r.trace.size()), sc.steps());
+  EXPECT_TRUE(r.aborted.empty()) << r.aborted;
+  EXPECT_FALSE(r.metrics.aborted);
+  EXPECT_EQ(static_cast<int>(r.trace.size()), sc.steps());
   EXPECT_EQ(r.requests.size(), r.trace.size());
-  EXPECT_FALSE(r.metrics.completed);
-  EXPECT_EQ(r.metrics.verdict.rfind("run aborted", 0), 0u) << r.metrics.verdict;
+  EXPECT_GT(r.metrics.max_abs_kappa, 1.0);
+  EXPECT_GT(r.metrics.spin_time_max_s, 0.5);
+  EXPECT_GT(r.metrics.slip_penalty_active_steps, 0);
 }
 
 TEST(ClosedLoop, NoneRunsWithoutSteeringCompensation) {

@@ -233,7 +233,7 @@ std::vector<AllocRequest> edge_requests(std::size_t n, unsigned seed) {
     r.v = pick({0.0, 0.5, 20.0, 60.0});
     for (int i = 0; i < kWheels; ++i) {
       r.fz[i] = pick({0.0, 0.5 * p.static_load(i), p.static_load(i), fz_max});
-      r.kappa[i] = pick({-kRequestMaxAbsKappa, -0.1, 0.0, 0.02, kRequestMaxAbsKappa});
+      r.kappa[i] = pick({-kRequestKappaSat, -0.1, 0.0, 0.02, kRequestKappaSat});
       r.t_prev[i] = pick({-1.2 * te, -te, 0.0, 100.0, te, 1.2 * te});
     }
     out.push_back(r);

@@ -97,7 +97,7 @@ std::vector<AllocRequest> edge_requests(std::size_t n, std::uint64_t seed) {
       case 0: for (double& f : r.fz) f = U(g) < 0.5 ? 0.0 : C::fz_max; break;
       case 1: r.v = U(g) < 0.5 ? 0.05 : 0.5 + 2.0 * U(g); break;
       case 2: r.mu = U(g) < 0.5 ? 0.01 : 2.0; break;
-      case 3: for (double& s : r.kappa) s = (U(g) < 0.5 ? -1.0 : 1.0) * kRequestMaxAbsKappa * U(g); break;
+      case 3: for (double& s : r.kappa) s = (U(g) < 0.5 ? -1.0 : 1.0) * 2.0 * kRequestKappaSat * U(g); break;
       case 4: r.tt = (U(g) < 0.5 ? -1.0 : 1.0) * (4.0 * p.te_max + 1000.0 * U(g)); break;
       case 5: for (double& t : r.t_prev) t = (U(g) < 0.5 ? -1.0 : 1.0) * (p.te_max + 500.0 * U(g)); break;
       case 6: r.mz_ref = (U(g) < 0.5 ? -1.0 : 1.0) * 30000.0 * U(g); break;
