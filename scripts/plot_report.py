@@ -300,16 +300,48 @@ def plot_steering(plt, np, name, sc, traces, order, title, t_end):
     return fig
 
 
+# Slip axis of the slip figure: a spinning wheel (|kappa| up to hundreds) would flatten every
+# other line, so the axis stops here and the off-scale maxima are written in the panel.
+SLIP_AXIS = (-0.06, 0.36)
+PAPER_MPC_SLIP = 0.02    # Section 5.2.2: "kappa is controlled in the range of 0.02 by MPC"
+PAPER_NONE_SLIP = 0.3    # "the kappa on no-control condition is beyond 0.3"
+
+
 def plot_slip(plt, np, name, sc, traces, order, title, t_end):
     fig, axs = plt.subplots(2, 2, figsize=(12, 7), sharex=True, layout="constrained")
     hs = []
+    allocs = sc.get("allocators", {})
+    big = max((float(np.max(np.abs(np.asarray(tr["kappa_" + w])))) for tr in traces.values()
+               for w in WHEELS), default=0.0)
+    clip = big > SLIP_AXIS[1]
     for k, w in enumerate(WHEELS):
         ax = axs[k // 2][k % 2]
         hs = plot_allocs(ax, np, traces, order, "kappa_" + w)
         axes_style(ax, "time [s]" if k >= 2 else "", f"slip ratio kappa_{w} [-]",
                    f"wheel {w.upper()}")
         ax.set_xlim(0, t_end)
-    finish(fig, title + " - (a) tyre longitudinal slip ratio", hs)
+        peak = next((a["kappa_peak"][k] for a in allocs.values()
+                     if isinstance(a.get("kappa_peak"), list) and len(a["kappa_peak"]) == 4), None)
+        if peak is not None:
+            ax.axhline(peak, color="#555555", ls=(0, (6, 3)), lw=0.9, zorder=1)
+            ax.text(0.01 * t_end, peak, f" tyre force peak {peak:.3f}", va="bottom", fontsize=7,
+                    color="#555555")
+        ax.axhspan(-PAPER_MPC_SLIP, PAPER_MPC_SLIP, color="#2ca02c", alpha=0.08, zorder=0)
+        if clip:
+            ax.set_ylim(*SLIP_AXIS)
+            ax.axhline(PAPER_NONE_SLIP, color="#8c8c8c", ls=":", lw=0.9, zorder=1)
+            off = []
+            for a in order:
+                m = float(np.max(np.abs(np.asarray(traces[a]["kappa_" + w]))))
+                if m > SLIP_AXIS[1]:
+                    off.append(f"{a}: max |kappa| {m:.3g}")
+            if off:
+                ax.text(0.99, 0.97, "off scale\n" + "\n".join(off), transform=ax.transAxes,
+                        ha="right", va="top", fontsize=7,
+                        bbox=dict(boxstyle="round", fc="white", ec="#bbbbbb", alpha=0.9))
+    note = ("\n(green band: the paper's MPC range |kappa| <= 0.02; dashed: the tyre's force peak"
+            + ("; dotted: the paper's no-control 0.3)" if clip else ")"))
+    finish(fig, title + " - (a) tyre longitudinal slip ratio" + note, hs)
     return fig
 
 

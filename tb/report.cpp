@@ -377,6 +377,44 @@ std::string report_markdown(const Json& report) {
     }
     md << "\n";
   }
+  if (const Json* q = report.find("allocator_quality_critical"); q && q->members()) {
+    md << "## Allocator quality on the critical condition\n\n";
+    md << "The same evaluation on the requests of the " << gets(*q, "scenario")
+       << " mpc_golden run alone, where the slip penalty of eq. (18) acts.\n\n"
+          "| key | value |\n|---|---|\n";
+    for (const auto& [k, v] : *q->members()) {
+      if (v.is_object() || v.is_array() || k == "scenario") continue;
+      md << "| " << k << " | " << v.dump() << " |\n";
+    }
+    md << "\n";
+  }
+  if (const Json* c = report.find("critical_condition"); c && c->find("runs")) {
+    md << "## The critical driving condition against the paper (Section 5.2.2, Fig. 5a)\n\n"
+          "The paper: without control \"the kappa on no-control condition is beyond 0.3\", with"
+          " MPC allocation \"kappa is controlled in the range of 0.02\". Per critical scenario"
+          " and allocator, what this project measures (wheel spin: the longest time a wheel"
+          " spends past its tyre's force peak):\n\n"
+          "| scenario | allocator | max abs kappa | beyond 0.3 | within 0.02 | wheel spin [s] |"
+          " slip penalty steps | yaw stable | completed | aborted |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
+    const Json* runs = c->find("runs");
+    if (runs->members()) {
+      for (const auto& [sn, sj] : *runs->members()) {
+        if (!sj.members()) continue;
+        for (const auto& [an, a] : *sj.members()) {
+          md << "| " << sn << " | " << an << " | " << num(get(a, "max_abs_kappa"), "%.3g")
+             << " | " << (getb(a, "beyond_paper_none_figure") ? "yes" : "no") << " | "
+             << (getb(a, "within_paper_mpc_range") ? "yes" : "no") << " | "
+             << num(get(a, "spin_time_max_s"), "%.2f") << " | "
+             << num(get(a, "slip_penalty_active_steps"), "%.0f") << " | "
+             << (getb(a, "yaw_stable") ? "yes" : "no") << " | "
+             << (getb(a, "completed") ? "yes" : "no") << " | "
+             << (getb(a, "aborted") ? "yes" : "no") << " |\n";
+        }
+      }
+    }
+    md << "\n";
+  }
   if (const Json* q = report.find("fixed_point"); q && q->members()) {
     md << "## Fixed-point allocator (mpc_csim) against the golden PSO\n\n";
     md << "The requests of every closed-loop run, each run replayed in order through a fresh"

@@ -46,19 +46,30 @@ std::vector<Scenario> standard_scenarios() {
   // The paper's critical driving condition (Section 5.2.2, Fig. 5a): on mu = 0.3 "the tire
   // longitudinal slip ratio spread quickly and the kappa on no-control condition is beyond 0.3,
   // which means that the ground cannot provide enough static friction force for tire", with
-  // Tt "from driver pedal command" (eq. (14)) and "an initial velocity of about 60 km/h".
-  // DECISION: the driver presses the pedal just before the lane change (X = 60 m, the course
-  // enters it at 70 m) to the position that asks for all the traction the road gives the car on
-  // the flat, mu M g Re (1,160 Nm on mu = 0.3), and holds it through the lane change up to the
-  // slope (X = 200 m), then holds the speed reached. Spread evenly, that is 290 Nm a wheel
-  // against the 242 Nm a statically loaded rear wheel can carry (mu Fz Re), and the lane change
-  // takes load off the inner wheels: the even split spins a wheel, an allocation that follows
-  // the loads need not. The pedal is set by the road, not by any allocator's result.
+  // Tt "from driver pedal command" (eq. (14)) and "an initial velocity of about 60 km/h". The
+  // paper gives no pedal profile. DECISION: the driver presses the pedal just before the lane
+  // change (X = 60 m; the course enters it at 70 m) and holds it through the lane change up to
+  // the slope (X = 200 m), then holds the speed reached. Two pedal positions, both set by the
+  // road and the manoeuvre, not by any allocator's result:
+  //  - "_traction": the grip the lane change leaves. With the speed held, the lane change on
+  //    mu = 0.3 peaks at |ay| = 2.66 m/s^2 = 0.905 mu g (dlc_mu0.3_60kmh); the friction circle
+  //    leaves sqrt(1 - 0.905^2) = 0.43 of mu M g for traction: Tt = 0.43 mu M g Re = 496 Nm.
+  //    Spread evenly that is 124 Nm a wheel; the yaw moment the upper controller asks for comes
+  //    on top of it at the outer wheels while the lane change unloads the inner ones.
+  //  - "_grip": the road's whole grip on the flat, mu M g Re = 1,160 Nm, 290 Nm a wheel against
+  //    the 242 Nm a statically loaded rear wheel carries (mu Fz Re). With the lane change's
+  //    lateral forces on top, it is more than the road can carry in total: the sum constraint
+  //    (24) then leaves every allocator a spinning wheel; it shows the paper's no-control case.
+  constexpr double kLaneChangeLateralShare = 0.905;  // max |ay| / (mu g), measured as above
   Scenario tr = lo;
   tr.name = "dlc_mu0.3_60kmh_traction";
-  tr.pedal.position = grip_pedal(tr.mu, 1.0);
+  tr.pedal.position = grip_pedal(
+      tr.mu, std::sqrt(1.0 - kLaneChangeLateralShare * kLaneChangeLateralShare));
   tr.pedal.from_x = 60.0;
   tr.pedal.to_x = tr.slope_start_x;
+  Scenario gr = tr;
+  gr.name = "dlc_mu0.3_60kmh_grip";
+  gr.pedal.position = grip_pedal(gr.mu, 1.0);
 
   // Section 5.2.1, Fig. 3: on mu = 0.8 "the vehicle begin climbing at 10 s, the vehicle velocity
   // will be reduced and the motor torque begin to increase for overcoming the influence of
@@ -70,7 +81,18 @@ std::vector<Scenario> standard_scenarios() {
   cl.name = "dlc_mu0.8_80kmh_climb";
   cl.pedal.position = 0.9;
   cl.pedal.from_x = cl.slope_start_x;
-  return {hi, lo, tr, cl};
+  return {hi, lo, tr, gr, cl};
+}
+
+Scenario full_pedal_scenario(double mu) {
+  Scenario s;
+  s.name = "full_pedal_mu" + std::to_string(mu).substr(0, 4);
+  s.mu = mu;
+  s.speed_kmh = 60.0;
+  s.grade = 0.0;
+  s.pedal.position = 1.0;
+  s.pedal.from_x = -1.0;
+  return s;
 }
 
 Scenario scenario_by_name(std::string_view name) {

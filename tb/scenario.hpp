@@ -33,12 +33,17 @@ struct Scenario {
 // The paper's runs of Section 5.2 and its critical driving condition (scenario.cpp):
 //   "dlc_mu0.8_80kmh"           mu 0.8, 80 km/h, 17 % grade, speed held
 //   "dlc_mu0.3_60kmh"           mu 0.3, 60 km/h, 8 % grade, speed held
-//   "dlc_mu0.3_60kmh_traction"  mu 0.3, 60 km/h, the pedal at the road's grip through the lane change
+//   "dlc_mu0.3_60kmh_traction"  mu 0.3, 60 km/h, the pedal at the grip the lane change leaves
+//   "dlc_mu0.3_60kmh_grip"      mu 0.3, 60 km/h, the pedal at the road's whole grip
 //   "dlc_mu0.8_80kmh_climb"     mu 0.8, 80 km/h, 17 % grade climbed on the pedal near saturation
 std::vector<Scenario> standard_scenarios();
 // The pedal position whose demand p x 4 Te_max equals the traction the road can give the whole
 // car on the flat, mu M g Re, times `share` (clamped to [0, 1]).
 double grip_pedal(double mu, double share, const VehicleParams& vp = {});
+// Full pedal (every motor at Te_max, Tt = 2,000 Nm) from the start on friction mu, 60 km/h
+// initial speed, no grade, through the double lane change: far more than any road below mu ~ 0.5
+// carries, so every wheel spins up; the run must still go on to its 15 s.
+Scenario full_pedal_scenario(double mu = 0.1);
 // Throws std::invalid_argument with the list of names for an unknown name.
 Scenario scenario_by_name(std::string_view name);
 

@@ -32,6 +32,48 @@ void write_text(const fs::path& f, const std::string& s) {
   if (!os) throw std::runtime_error("error while writing '" + f.string() + "'");
 }
 
+// The scenario whose requests make "allocator_quality_critical" and whose results are held
+// against the paper's claims (tb/scenario.cpp).
+constexpr const char* kCriticalScenario = "dlc_mu0.3_60kmh_traction";
+constexpr const char* kGripScenario = "dlc_mu0.3_60kmh_grip";
+
+// The critical driving condition against the paper's Section 5.2.2 (Fig. 5a): without control
+// the slip goes beyond 0.3, with MPC allocation it stays within 0.02. Per critical scenario and
+// allocator: max |kappa|, wheel-spin time, yaw stability, completion; and the paper's figures.
+tva::Json critical_condition_json(const tva::Json& report) {
+  using tva::Json;
+  Json c = Json::object();
+  Json paper = Json::object();
+  paper["none_max_abs_kappa_beyond"] = 0.3;
+  paper["mpc_max_abs_kappa_within"] = 0.02;
+  c["paper"] = paper;
+  const Json* scs = report.find("scenarios");
+  Json runs = Json::object();
+  for (const char* name : {kCriticalScenario, kGripScenario}) {
+    const Json* sc = scs ? scs->find(name) : nullptr;
+    const Json* al = sc ? sc->find("allocators") : nullptr;
+    if (!al || !al->members()) continue;
+    Json sj = Json::object();
+    for (const auto& [an, a] : *al->members()) {
+      Json aj = Json::object();
+      for (const char* k : {"max_abs_kappa", "spin_time_max_s", "slip_penalty_active_steps"}) {
+        if (const Json* v = a.find(k)) aj[k] = v->as_number();
+      }
+      for (const char* k : {"yaw_stable", "completed", "aborted"}) {
+        if (const Json* v = a.find(k)) aj[k] = v->as_bool();
+      }
+      if (const Json* v = a.find("max_abs_kappa")) {
+        aj["within_paper_mpc_range"] = v->as_number() <= 0.02;
+        aj["beyond_paper_none_figure"] = v->as_number() > 0.3;
+      }
+      sj[an] = aj;
+    }
+    runs[name] = sj;
+  }
+  c["runs"] = runs;
+  return c;
+}
+
 tva::Json quality_section(const tva::QualityReport& q) {
   tva::Json j = tva::Json::object();
   for (const tva::QualityField& f : tva::quality_fields(q)) j[f.key] = f.value;
@@ -80,6 +122,7 @@ int run(int argc, char** argv) {
   std::vector<std::vector<AllocRequest>> per_scenario;
   std::vector<std::vector<AllocRequest>> every_run;  // requests of every run, for fixed_point
   std::vector<std::vector<TraceRow>> golden_traces;
+  std::vector<std::string> golden_names;
   std::vector<double> dlc_entry;
   Json rtl_runs = Json::object();
 #ifdef TVA_HAVE_RTL
@@ -110,6 +153,7 @@ int run(int argc, char** argv) {
         aj["particles"] = pso.particles;
         aj["iterations"] = pso.iterations;
         per_scenario.push_back(r.requests);
+        golden_names.push_back(sc.name);
         golden_traces.push_back(r.trace);
         dlc_entry.push_back(sc.dlc_entry_x);
       }
@@ -226,6 +270,22 @@ int run(int argc, char** argv) {
         });
     report["allocator_quality"] = quality_section(q);
 
+    // The same on the critical condition's requests alone (the traction scenario's mpc_golden
+    // run, in order): where the slip penalty acts.
+    for (std::size_t s = 0; s < per_scenario.size(); ++s) {
+      if (golden_names[s] != kCriticalScenario) continue;
+      const QualityReport qc = evaluate_quality(
+          per_scenario[s], vp, MpcConfig{}, pso, ExactConfig{},
+          [&](std::size_t k, std::size_t n) {
+            if (k % 50 == 0 || k == n) {
+              cli::progress_line("allocator_quality_critical", static_cast<int>(k), static_cast<int>(n));
+            }
+          });
+      Json cj = quality_section(qc);
+      cj["scenario"] = golden_names[s];
+      report["allocator_quality_critical"] = cj;
+    }
+
     // Fixed point against the golden PSO on the requests of every closed-loop run (each run's
     // sequence replayed in order through fresh allocators, so the warm starts are as in a loop).
     const hls::FixedPointQuality f =
@@ -261,6 +321,7 @@ int run(int argc, char** argv) {
     }
     report["acceptance_mu0.3"] = acc;
   }
+  report["critical_condition"] = critical_condition_json(report);
   Json& notes = report["notes"];
   notes = Json::array();
   notes.push_back(std::string("mpc_exact: ") +

@@ -23,8 +23,8 @@ int run(int argc, char** argv) {
                 "allocator, plant) and prints the metrics of eqs. (26)-(28) and the verdicts.\n"
                 "Start from a named scenario and/or set the road and speed yourself.");
   p.flag("help", "this text");
-  p.option("scenario", "NAME", "dlc_mu0.8_80kmh, dlc_mu0.3_60kmh, dlc_mu0.3_60kmh_traction or "
-                               "dlc_mu0.8_80kmh_climb (default: custom, mu 0.8, 80 km/h, flat)");
+  p.option("scenario", "NAME", "dlc_mu0.8_80kmh, dlc_mu0.3_60kmh, dlc_mu0.3_60kmh_traction, "
+                               "dlc_mu0.3_60kmh_grip or dlc_mu0.8_80kmh_climb (default: custom, mu 0.8, 80 km/h, flat)");
   p.option("mu", "MU", "road friction coefficient (0, 1.5]");
   p.option("speed-kmh", "V", "initial and target speed [km/h]");
   p.option("grade", "G", "grade after the slope start, tan(theta) (0.17 = 17 %)");

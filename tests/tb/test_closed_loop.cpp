@@ -127,6 +127,34 @@ TEST(ClosedLoop, AWheelSpinningUpIsAStateNotAnEnd) {
   EXPECT_GT(r.metrics.slip_penalty_active_steps, 0);
 }
 
+// Full pedal on mu = 0.1 for 15 s: every wheel spins up far beyond the slip the protocol
+// carries, and every allocator still answers every period within the box and with the sum; the
+// run ends at its duration and the metrics count the spin. (The RTL allocators: tests/rtl/top
+// and tests/rtl/board, against mpc_csim step by step.)
+TEST(ClosedLoop, FullPedalOnIceRunsToTheEndWithEveryAllocator) {
+  const Scenario sc = full_pedal_scenario(0.1);
+  const VehicleParams vp{};
+  for (const char* a : {"none", "sca", "mpc_golden", "mpc_exact", "mpc_csim"}) {
+    RunResult r;
+    ASSERT_NO_THROW(r = run_one(sc, a, PsoConfig{}, ControlParams{}, true)) << a;
+    EXPECT_TRUE(r.aborted.empty()) << a << ": " << r.aborted;
+    EXPECT_FALSE(r.metrics.aborted) << a;
+    ASSERT_EQ(static_cast<int>(r.trace.size()), sc.steps()) << a;
+    EXPECT_GT(r.metrics.max_abs_kappa, kRequestKappaSat) << a;
+    EXPECT_GT(r.metrics.spin_time_max_s, 5.0) << a;
+    EXPECT_GT(r.metrics.slip_penalty_active_steps, 500) << a;
+    for (std::size_t k = 0; k < r.trace.size(); ++k) {
+      ASSERT_NO_THROW(validate(r.requests[k], vp)) << a << " step " << k;
+      double sum = 0.0;
+      for (double t : r.trace[k].tc) {
+        ASSERT_LE(std::abs(t), vp.te_max) << a << " step " << k;
+        sum += t;
+      }
+      ASSERT_NEAR(sum, clamp_total(r.trace[k].tt, vp).tt, 0.01) << a << " step " << k;
+    }
+  }
+}
+
 TEST(ClosedLoop, NoneRunsWithoutSteeringCompensation) {
   const RunResult& r = run_cached("dlc_mu0.8_80kmh", "none");
   for (const TraceRow& row : r.trace) ASSERT_DOUBLE_EQ(row.delta_f, 0.0);

@@ -35,6 +35,25 @@ std::vector<std::uint8_t> request_frame(std::uint8_t seq, const hls::FxRequest& 
   return hl::encode_frame(seq, p);
 }
 
+// Full pedal on mu = 0.1 for the whole 15 s over the link: every wheel spins far beyond the
+// slip field's range, the wire saturates it as the C simulation's quantisation does, and the
+// board answers every period with the C simulation's torques.
+TEST(RtlBoard, FullPedalOnIceOverTheLinkEqualsCsimAtEveryStep) {
+  const Scenario sc = full_pedal_scenario(0.1);
+  hls::CsimAllocator csim;
+  const RunResult a = run_with(sc, csim);
+  auto link = make_link_allocator(hl::kBaudFast);
+  const RunResult b = run_with(sc, *link);
+  EXPECT_TRUE(b.aborted.empty()) << b.aborted;
+  ASSERT_EQ(static_cast<int>(b.trace.size()), sc.steps());
+  EXPECT_GT(b.metrics.max_abs_kappa, kRequestKappaSat);
+  const TorqueComparison cmp = compare_torques(a.trace, b.trace);
+  EXPECT_FALSE(cmp.length_differs);
+  EXPECT_EQ(cmp.steps_mismatched, 0u) << "first mismatch at step " << cmp.first_mismatch;
+  EXPECT_EQ(link->stats().answered, link->stats().requests);
+  EXPECT_EQ(link->stats().fallbacks(), 0u);
+}
+
 TEST(RtlBoard, ClosedLoopOverTheLinkEqualsCsimAtEveryStep) {
   // The first 1.5 s of the mu = 0.3 manoeuvre (150 steps; the whole run of both scenarios is in
   // scripts/run.sh's report: "mpc_rtl" in report.json, "link" section).

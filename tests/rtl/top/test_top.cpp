@@ -128,7 +128,9 @@ TEST(RtlTop, EqualsCsimOnFourThousandRequests) {
 // Both scenarios with the RTL top in the plant loop (called directly): its torques equal the C
 // simulation's at every step, and every solve takes the cycle model's count.
 TEST(RtlTop, ClosedLoopEqualsCsimAtEveryStep) {
-  for (const Scenario& sc : standard_scenarios()) {
+  std::vector<Scenario> scs = standard_scenarios();
+  scs.push_back(full_pedal_scenario(0.1));  // every wheel spinning: saturated slips
+  for (const Scenario& sc : scs) {
     rtl::RtlAllocator core;
     const RunResult r = run_with(sc, core);
     const RunResult c = run_one(sc, "mpc_csim");
