@@ -6,12 +6,13 @@
 // Prediction model (set-up once per solve; the only place with exp() and divisions):
 //   V    = max(v, kModelMinSpeed)                                    [m/s]
 //   Kx_i = Fz_i (pkx1 + pkx2 dfz) exp(pkx3 dfz), dfz = (Fz_i - Fz0)/Fz0      eq. (10)  [N]
-//   Ck_i = Kx_i                                                               [N]
+//   k_i  = clamp(kappa_i, -kRequestKappaSat, kRequestKappaSat)  measured slip, saturated [-]
+//   Ck_i = mu Fz_i / |k_i| if |k_i| Kx_i > mu Fz_i, else Kx_i   (secant, DECISION below) [N]
 //   kl_i = min(kappa_max, mu Fz_i / Kx_i)   slip limit of the penalty (eq. (18))       [-]
-//   a_i  = (Re^2 / (J V) + (kappa_i + 1) / (M V / 4)) Ck_i                   eq. (15a) [1/s]
+//   a_i  = (Re^2 / (J V) + (k_i + 1) / (M V / 4)) Ck_i                       eq. (15a) [1/s]
 //   b    = Re / (J V)                                                        [1/(N m s)]
 //   Phi_i = exp(-a_i Ts), Gamma_i = b (1 - Phi_i) / a_i  (b Ts when a_i Ts ~ 0)
-//   x_i(k+1) = Phi_i x_i(k) + Gamma_i u_i(k),  x_i(k) = measured kappa_i
+//   x_i(k+1) = Phi_i x_i(k) + Gamma_i u_i(k),  x_i(k) = k_i
 //   Mz(k+j) = (d/2) sum_i side_i Ck_i x_i(k+j)                               eq. (15b)
 //
 // DECISION (friction-aware slip limit): the paper's linear tyre Fx = Ck kappa with the stiffness of
@@ -27,6 +28,26 @@
 // earlier variant capped the stiffness at mu Fz / kappa_max instead; it made the model's slip
 // dynamics up to 5x slower than the plant's and its yaw moment too small for the measured slip,
 // and the closed loop over-commanded torque.)
+//
+// DECISION (secant stiffness, SlipStiffness::kSecant, mpc_config.hpp). The paper's Fx = Ck kappa
+// (before eq. (11)) with Ck from eq. (10) alone is the tyre's slope at zero slip. A wheel past
+// its friction limit then looks as stiff to the model as a gripping one: the model predicts that
+// its slip falls back to u / (Re Kx) within one period whatever the measured slip, so the slip
+// penalty sees no spinning wheel and the MPC keeps loading it (measured on
+// dlc_mu0.3_60kmh_traction with mpc_exact: max |kappa| 0.113 with Kx, 0.030 with the secant).
+// The paper calls its problem a sequential QP; re-linearising the tyre at the measured slip is
+// that step. Past the linear tyre's friction limit (|k| Kx > mu Fz) the stiffness is the secant
+// through the measured operating point of a saturating tyre, Fx = mu Fz at kappa = k: Ck =
+// mu Fz / |k| < Kx, continuous at the limit. The model's force at the measured slip is then the
+// force the road gives, its yaw moment that force's, and its slip dynamics a = (..) Ck as slow
+// as a wheel that no longer grips; a torque beyond the road's share spins the model's wheel as
+// it spins the real one, and the penalty acts. Below the limit nothing changes. The penalty's
+// threshold stays mu Fz / Kx (the linear tyre's friction limit, independent of the measured
+// slip). The same formula in fixed point (hls/alloc/pso_mpc.hpp prediction_stiffness()) and RTL.
+//
+// DECISION (saturated slip): any finite measured slip is a valid request (a spinning wheel is
+// a state of the car); the model saturates it to +-kRequestKappaSat (allocator.hpp), the serial
+// protocol's range, as the fixed-point request types do.
 //
 // DECISION (discretisation): exact zero-order hold of the frozen-coefficient ODE (kappa in the
 // coefficient frozen at its measured value) instead of the paper's explicit Euler

@@ -226,7 +226,19 @@ struct FxConfigT {
                 "eq. (10) must stay positive over the validated load range");
   using HT = ac_fixed<24, 7, false, AC_RND, AC_SAT>;         // Kx / Fz, about 17..44
   using InvHT = ac_fixed<24, -3, false, AC_RND, AC_SAT>;     // Fz / Kx, below 1/16
-  using CkT = ac_fixed<28, 20, false, AC_RND, AC_SAT>;       // Kx [N], below 2^20
+  using CkT = ac_fixed<28, 20, false, AC_RND, AC_SAT>;       // Ck [N] (Kx or the secant), below 2^20
+  // Secant stiffness (golden SlipStiffness::kSecant): past the linear tyre's friction limit,
+  // |kappa| h > mu (exact product), Ck = mu Fz / |kappa| = (mu Fz) (1/|kappa|) < Kx instead of Kx.
+  // |kappa| in KappaMagT: KappaT's pattern unsigned, so |min KappaT| = 8 is exact.
+  using KappaMagT = ac_fixed<KappaT::width, KappaT::i_width, false>;
+  // 1/|kappa| by the reciprocal unit. The branch needs |kappa| h > mu >= 0, so |kappa| >= 1 LSB
+  // of KappaT (2^-16) and 1/|kappa| <= 2^16: 17 integer bits; |kappa| <= 8 gives >= 1/8. 24
+  // fraction bits: its rounding moves the secant by at most mu Fz 2^-25 < 2^-9 (mu Fz < 2^16
+  // over the whole request types), half a CkT LSB; and its denormalisation drops as many bits
+  // as InvHT's (the set-up RTL shares that step's operand shift).
+  using InvKappaT = ac_fixed<17 + 24, 17, false, AC_RND, AC_SAT>;
+  static_assert(cfg::pow2(InvKappaT::i_width) > cfg::pow2(KappaT::width - KappaT::i_width),
+                "1/|kappa| for |kappa| = 1 LSB must fit");
   // slip limit min(kappa_max, mu Fz / Kx), kappa_max for Fz = 0 (as golden slip_limit)
   using KlimT = ac_fixed<18, cfg::int_bits(kVp.kappa_max), false, AC_RND, AC_SAT>;
   static constexpr long long kappa_max_raw = cfg::raw_of<KlimT>(kVp.kappa_max);
@@ -343,10 +355,8 @@ struct FxConfigT {
   // the evaluator at one step per clock (T = 3: 17,356 LUT6 and 81 multipliers for the evaluator
   // alone); two clocks per step halves the evaluator's per-step multipliers. The second wheel
   // pair of the last step comes one clock after the first, and the cost's weight products and
-  // terminal squares share units over a particle's last clocks, so L is two stages longer (14):
-  // with the 209-cycle set-up engine, 209 + 65 x (96 + 14) + 2 = 7,361 cycles per solve instead
-  // of 3,939 (still 46 times fewer than the paper's 344,741). The arithmetic and so every result
-  // stay as they are: only the schedule changes.
+  // terminal squares share units over a particle's last clocks, so L is 14: a solve takes
+  // setup_cycles() + (I + 1) (P T + L) + 2 cycles (cycle_model.hpp solve_cycles()).
   static constexpr int eval_interval = 6;
 };
 

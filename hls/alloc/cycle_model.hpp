@@ -17,36 +17,40 @@
 //             5      1/V = y 2^q (the engine shifts), rounded into InvSpeedT
 //             6      D = Mz_ref ScaGain (SCA warm start, compares and adds one edge later)
 //             7      b Ts = BTsCoef / V
-//   wheel     0      dfz = Fz / Fz0 - 1;  t_prev clamp
-//             1, 2   pkx3 dfz;  lin = pkx1 + pkx2 dfz
-//             3..7   exp_small: z = x log2 e, t, t^2, t/6, t^3/6
-//             8      coef = c1 + c2 (kappa + 1);  polynomial 1 + t + t^2/2 + t^3/6 (no product)
-//             9      ROM x polynomial
-//             10     exp = 2^f << m (no product: the engine idles)
-//             11     h = lin exp
-//             12     Ck = Fz h;  h normalised for 1/h
-//             13..16 1/h: two Newton steps
-//             17     1/h = y 2^q, rounded into InvHT
-//             18     coef Ck (exact)
-//             19     klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
-//             20     gain = (d/2) side Ck
-//             21     y = coef Ck / V
-//             22     exp_neg: -z = -y log2 e;  y normalised for 1/y
-//             23..30 1/y's Newton steps (23, 25, 27, 29) between exp_neg's t, t^2, t/6, t^3/6
-//             31     1/y = y 2^q, rounded into InvYT;  exp_neg's polynomial
-//             32     exp_neg's ROM x polynomial
-//             33     y^2 of the series;  exp(-y) = 2^f >> s (no product)
-//             34     y^3 of the series;  Phi = PhiT(exp(-y))
-//             35, 36 y^2 / 6, y^3 / 24 (exact)
-//             37     g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
-//             38     Gamma = b Ts g (= G_0)
-//             38 + 2k, 39 + 2m     G_k = Phi G_{k-1} (k = 1..H-1), M_m = g G_m (m = 0..H-1)
-//             38 + 2H + 2j, + 1    X_{j+1} = Phi X_j (X_0 = x0), g_i X_{j+1,i} into the exact
+//   wheel     0      dfz = Fz / Fz0 - 1;  t_prev clamp;  |kappa| normalised for 1/|kappa|
+//             1..4   1/|kappa|: two Newton steps
+//             5      1/|kappa| = y 2^q, rounded into InvKappaT
+//             6, 7   pkx3 dfz;  lin = pkx1 + pkx2 dfz
+//             8..12  exp_small: z = x log2 e, t, t^2, t/6, t^3/6
+//             13     coef = c1 + c2 (kappa + 1);  polynomial 1 + t + t^2/2 + t^3/6 (no product)
+//             14     ROM x polynomial
+//             15     exp = 2^f << m (no product);  mu Fz (exact)
+//             16     h = lin exp
+//             17     Kx = Fz h;  h normalised for 1/h
+//             18..21 1/h: two Newton steps
+//             22     1/h = y 2^q, rounded into InvHT
+//             23     |kappa| h (exact) compared with mu: past the friction limit?
+//             24     secant mu Fz (1/|kappa|) into CkT;  Ck = secant or Kx
+//             25     coef Ck (exact)
+//             26     klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
+//             27     gain = (d/2) side Ck
+//             28     y = coef Ck / V
+//             29     exp_neg: -z = -y log2 e;  y normalised for 1/y
+//             30..37 1/y's Newton steps (30, 32, 34, 36) between exp_neg's t, t^2, t/6, t^3/6
+//             38     1/y = y 2^q, rounded into InvYT;  exp_neg's polynomial
+//             39     exp_neg's ROM x polynomial
+//             40     y^2 of the series;  exp(-y) = 2^f >> s (no product)
+//             41     y^3 of the series;  Phi = PhiT(exp(-y))
+//             42, 43 y^2 / 6, y^3 / 24 (exact)
+//             44     g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
+//             45     Gamma = b Ts g (= G_0)
+//             45 + 2k, 46 + 2m     G_k = Phi G_{k-1} (k = 1..H-1), M_m = g G_m (m = 0..H-1)
+//             45 + 2H + 2j, + 1    X_{j+1} = Phi X_j (X_0 = x0), g_i X_{j+1,i} into the exact
 //                                  sum of MzX_{j+1} (wheel 0 starts it, wheel 3 rounds it)
 //   The polynomial is summed in the step after t^3/6 and the shift of 2^f has a step of its own
 //   (or shares one with a product of another chain): one carry chain after each product.
-//   => setup_cycles() = 1 + P + kWheels W = 1 + 8 + 4 x (38 + 4 x 3) = 209: wheel 3's MzX_H is
-//   written at edge 209, with done_o.
+//   => setup_cycles() = 1 + P + kWheels W = 1 + 8 + 4 x (45 + 4 x 3) = 237: wheel 3's MzX_H is
+//   written at edge 237, with done_o.
 // SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
 // Iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the evaluator
 // pipeline, half a horizon step of a particle per clock, T = FxConfig::eval_interval = 2 kHorizon
@@ -99,19 +103,23 @@ inline constexpr int kFinalCycles = 2;
 // DECISION: the set-up runs on one product engine, one product per clock, instead of a pipeline
 // with a multiplier per product (93.5 18x18 multipliers, 11,668 LUT6 in 37 cycles): the
 // resource budget of target.hpp (core <= 20,000 LUT6, <= 64 multipliers) leaves the set-up 12
-// multipliers and 4,000 LUT6, and it runs once per solve, so it may take more clocks (209).
+// multipliers and 4,000 LUT6, and it runs once per solve, so it may take more clocks (237).
 // The steps are listed here (the RTL's step tables check their counts against these): the
 // prologue once per request, the wheel body and the response form (four steps per horizon step:
-// G, M, X, MzX) once per wheel.
+// G, M, X, MzX) once per wheel. The secant stiffness (pso_mpc.hpp prediction_stiffness()) adds
+// seven steps per wheel: 1/|kappa| (four Newton products, the denormalisation), |kappa| h and
+// the secant; mu Fz takes exp_small's product-free shift step, the normalisation of |kappa| the
+// dfz step.
 inline constexpr std::array<std::string_view, 8> kSetupPrologueSteps{
     "v_normalise", "v_newton1_my", "v_newton1_y", "v_newton2_my", "v_newton2_y", "v_denormalise", "sca_d",
     "bts"};
-inline constexpr std::array<std::string_view, 38> kSetupWheelBodySteps{
-    "dfz", "arg", "lin", "es_z", "es_t", "es_t2", "es_t6", "es_t3", "coef_es_poly", "es_rom_poly", "es_shift",
-    "h", "ck_h_normalise", "h_newton1_my", "h_newton1_y", "h_newton2_my", "h_newton2_y", "h_denormalise", "coef_ck",
-    "klim", "gain", "y", "en_z_y_normalise", "y_newton1_my", "en_t", "y_newton1_y", "en_t2",
-    "y_newton2_my", "en_t6", "y_newton2_y", "en_t3", "y_denormalise_en_poly", "en_rom_poly", "ser_y2_en_shift",
-    "ser_y3_phi", "ser_y2_6", "ser_y3_24", "g"};
+inline constexpr std::array<std::string_view, 45> kSetupWheelBodySteps{
+    "dfz_k_normalise", "k_newton1_my", "k_newton1_y", "k_newton2_my", "k_newton2_y", "k_denormalise",
+    "arg", "lin", "es_z", "es_t", "es_t2", "es_t6", "es_t3", "coef_es_poly", "es_rom_poly", "es_shift_mufz",
+    "h", "kx_h_normalise", "h_newton1_my", "h_newton1_y", "h_newton2_my", "h_newton2_y", "h_denormalise",
+    "kappa_h", "ck_secant", "coef_ck", "klim", "gain", "y", "en_z_y_normalise", "y_newton1_my", "en_t",
+    "y_newton1_y", "en_t2", "y_newton2_my", "en_t6", "y_newton2_y", "en_t3", "y_denormalise_en_poly",
+    "en_rom_poly", "ser_y2_en_shift", "ser_y3_phi", "ser_y2_6", "ser_y3_24", "g"};
 constexpr int setup_wheel_steps() { return static_cast<int>(kSetupWheelBodySteps.size()) + 4 * kHorizon; }
 
 // Set-up latency (see the SET-UP table above).
@@ -141,8 +149,8 @@ static_assert(kEvalStages.size() == FxConfig::eval_latency, "the stage list defi
 
 // DECISION: the budget of a solve is 8,000 cycles (160 us at 50 MHz, 43 times fewer than the
 // paper's 344,741). The resource budget of target.hpp (20,000 LUT6, 64 multipliers for the core)
-// needs the set-up on one product engine (209 cycles instead of 37) and the evaluator at two
-// clocks per horizon step (config.hpp eval_interval = 6): 209 + 65 x (96 + 14) + 2 = 7,361
+// needs the set-up on one product engine (237 cycles instead of 37) and the evaluator at two
+// clocks per horizon step (config.hpp eval_interval = 6): 237 + 65 x (96 + 14) + 2 = 7,389
 // cycles. (It was 4,000 with one step per clock, and 2,000 with one particle per clock.)
 inline constexpr int kCycleBudget = 8000;
 static_assert(solve_cycles() <= kCycleBudget, "one solve must fit the cycle budget");

@@ -4,7 +4,8 @@
 // payload) in, FxResponseT (four torques, status) out; the state carried between solves is the
 // nine random lanes and the previous best plan (warm start of particle 0). PsoMpcT<Cfg>::run()
 // is the top; its parts are free functions so that tests reach them:
-//   setup_model()  - per-solve model (eq. (10) stiffness, slip limit, a, b, Phi, Gamma, Mz gains)
+//   setup_model()  - per-solve model (eq. (10) stiffness or its secant past the friction limit,
+//                    prediction_stiffness(); slip limit, a, b, Phi, Gamma, Mz gains)
 //                    with one reciprocal / exp unit used sequentially (fx_math.hpp),
 //   coords_to_torques(), repair(), torques_to_coords() - the Hadamard basis and the box repair
 //                    of golden/alloc/torque_space.hpp,
@@ -122,6 +123,9 @@ struct SetupInternalsT {
   // (a product has the sum of the operands' widths and integer bits; each of the two adder
   // levels adds one bit).
   using MzXSumT = ac_fixed<Cfg::GainT::width + Cfg::XAccT::width + 2, Cfg::GainT::i_width + Cfg::XAccT::i_width + 2, true>;
+  // prediction_stiffness(): |kappa| h (the friction-limit test, exact) and mu Fz (exact).
+  using KappaHT = ac_fixed<Cfg::KappaMagT::width + Cfg::HT::width, Cfg::KappaMagT::i_width + Cfg::HT::i_width, false>;
+  using MuFzT = ac_fixed<Cfg::MuT::width + Cfg::FzT::width, Cfg::MuT::i_width + Cfg::FzT::i_width, false>;
 };
 
 // SCA warm start (see config.hpp ScaGainT): computed beside the set-up, from the clamped Tt.
@@ -180,6 +184,41 @@ void response_coefficients(FxModelT<Cfg>& m) {
 }
 
 // ------------------------------------------------------------------ model set-up (per solve)
+// h = Kx / Fz of eq. (10): (pkx1 + pkx2 dfz) exp(pkx3 dfz), dfz = Fz / Fz0 - 1.
+template <class Cfg>
+typename Cfg::HT tyre_h(const typename Cfg::FzT& fz) {
+  using C = Cfg;
+  const ac_fixed<2, 2, false> one = 1;
+  const typename C::DfzT dfz = fz * from_raw<typename C::InvFz0T>(C::inv_fz0_raw) - one;
+  const typename C::ExpArgT arg = from_raw<typename C::Pkx3T>(C::pkx3_raw) * dfz;
+  const typename C::ExpSmallT e = fxm::exp_small<typename C::ExpSmallT>(arg);
+  const typename C::LinT lin = from_raw<typename C::Pkx1T>(C::pkx1_raw) + from_raw<typename C::Pkx2T>(C::pkx2_raw) * dfz;
+  return typename C::HT(lin * e);
+}
+
+// Ck of wheel i (golden SlipStiffness::kSecant). DECISION: past the linear tyre's friction limit
+// (|kappa| Kx > mu Fz, i.e. |kappa| h > mu with Fz > 0) the prediction uses the secant
+// mu Fz / |kappa| of the saturating tyre at the measured slip, so that a wheel that already slips
+// is not predicted to respond with the zero-slip slope Kx; below the limit Ck = Kx. The test is
+// exact (|kappa| h and mu compared unrounded), 1/|kappa| comes from the reciprocal unit, mu Fz is
+// exact and the secant is rounded once into CkT. kappa is the request's, any value of KappaT.
+template <class Cfg>
+typename Cfg::CkT prediction_stiffness(const typename Cfg::KappaT& kappa, const typename Cfg::FzT& fz,
+                                       const typename Cfg::MuT& mu, const typename Cfg::HT& h) {
+  using C = Cfg;
+  using Si = SetupInternalsT<Cfg>;
+  const typename C::KappaMagT kmag = kappa < 0 ? typename C::KappaMagT(-kappa) : typename C::KappaMagT(kappa);
+  const auto kh = kmag * h;
+  static_assert(std::is_same_v<std::remove_const_t<decltype(kh)>, typename Si::KappaHT>, "KappaHT names the exact product");
+  if (fz != 0 && kh > mu) {
+    const typename C::InvKappaT inv_k = fxm::recip<typename C::InvKappaT>(kmag);
+    const auto mufz = mu * fz;
+    static_assert(std::is_same_v<std::remove_const_t<decltype(mufz)>, typename Si::MuFzT>, "MuFzT names the exact product");
+    return typename C::CkT(mufz * inv_k);
+  }
+  return typename C::CkT(fz * h);  // Kx, eq. (10)
+}
+
 template <class Cfg>
 FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
   using C = Cfg;
@@ -189,10 +228,6 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
   const typename C::SpeedT v = r.v < v_min ? v_min : r.v;
   m.inv_v = fxm::recip<typename C::InvSpeedT>(v);
   const typename C::BTsT bts = from_raw<typename C::BTsCoefT>(C::bts_coef_raw) * m.inv_v;
-  const auto inv_fz0 = from_raw<typename C::InvFz0T>(C::inv_fz0_raw);
-  const auto pkx1 = from_raw<typename C::Pkx1T>(C::pkx1_raw);
-  const auto pkx2 = from_raw<typename C::Pkx2T>(C::pkx2_raw);
-  const auto pkx3 = from_raw<typename C::Pkx3T>(C::pkx3_raw);
   const auto kmax = from_raw<typename C::KlimT>(C::kappa_max_raw);
   const auto c1 = from_raw<typename C::ATsC1T>(C::ats_c1_raw);
   const auto c2 = from_raw<typename C::ATsC2T>(C::ats_c2_raw);
@@ -204,12 +239,8 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
   // The loop runs on one sequential unit (multiplier + reciprocal + exp); not unrolled.
   [[maybe_unused]] SETUP_WHEELS:
   for (int i = 0; i < kWheels; ++i) {
-    const typename C::DfzT dfz = r.fz[i] * inv_fz0 - one;
-    const typename C::ExpArgT arg = pkx3 * dfz;
-    const typename C::ExpSmallT e = fxm::exp_small<typename C::ExpSmallT>(arg);
-    const typename C::LinT lin = pkx1 + pkx2 * dfz;
-    const typename C::HT h = lin * e;  // Kx / Fz, eq. (10)
-    m.ck[i] = r.fz[i] * h;
+    const typename C::HT h = tyre_h<Cfg>(r.fz[i]);  // Kx / Fz, eq. (10)
+    m.ck[i] = prediction_stiffness<Cfg>(r.kappa[i], r.fz[i], r.mu, h);
     // slip limit min(kappa_max, mu Fz / Kx) = min(kappa_max, mu / h); kappa_max for Fz = 0
     if (r.fz[i] == 0) {
       m.klim[i] = kmax;

@@ -79,7 +79,9 @@ void emit_config(SvEmitter& e) {
   e.fixed_type<C::LinT>("Lin", "pkx1 + pkx2 dfz");
   e.fixed_type<C::HT>("H", "Kx / Fz");
   e.fixed_type<C::InvHT>("InvH", "Fz / Kx");
-  e.fixed_type<C::CkT>("Ck", "Kx [N]");
+  e.fixed_type<C::CkT>("Ck", "Ck [N]: Kx, or the secant mu Fz / |kappa| past the friction limit");
+  e.fixed_type<C::KappaMagT>("KappaMag", "|kappa|");
+  e.fixed_type<C::InvKappaT>("InvKappa", "1/|kappa| (secant stiffness)");
   e.fixed_type<C::KlimT>("Klim", "slip limit");
   e.raw("KappaMaxRaw", C::KlimT::width, C::kappa_max_raw);
   e.fixed_type<C::ATsCoefT>("ATsCoef");

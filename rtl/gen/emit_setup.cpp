@@ -18,6 +18,8 @@ void emit_setup(SvEmitter& e) {
   e.fixed_type<Si::TwentyFourthT>("SerTwentyFourth", "1/24 of the Gamma series");
   e.raw("SerTwentyFourthRaw", Si::TwentyFourthT::width, Si::twentyfourth_raw);
   e.fixed_type<Si::MzXSumT>("MzXSum", "MzX_j before its rounding: sum of the four g_i X_{j,i}, exact");
+  e.fixed_type<Si::KappaHT>("KappaH", "|kappa| h, exact (friction-limit test of the secant stiffness)");
+  e.fixed_type<Si::MuFzT>("MuFz", "mu Fz, exact (numerator of the secant stiffness)");
 }
 
 }  // namespace tva::rtlgen

@@ -16,14 +16,14 @@
 // Architecture: one product engine and a step sequencer. The engine forms one exact signed
 // product ea x eb per clock (36 x 54 bits: two 18 x 54 limb products, six 18x18 multipliers,
 // the only multipliers of the block); every product of the set-up, including the Newton steps
-// of the reciprocal (1/V, 1/h, 1/y) and the polynomial of 2^f (exp_small, exp_neg), is one
+// of the reciprocal (1/V, 1/|kappa|, 1/h, 1/y) and the polynomial of 2^f (exp_small, exp_neg), is one
 // engine step. A step drives the engine's operands (an AND-OR over the one-hot step register)
 // and loads its own register with the narrowing of the product into the C++ type of its
 // value: most steps through one shared narrowing (AC_RND from bit NqR of the product, plus the
 // step's constant addend, then AC_SAT or AC_WRAP to the step's width; each such step shifts one
 // operand left so that its output LSB lands on bit NqR), the others through the rounding of
 // the unit they belong to (the reciprocal's Newton words, 2^f's terms, as in rtl/arith) or a
-// tva_fx_quant of their own (y, y^2, Phi, X_0, the series' g, MzX). The prologue (NP steps)
+// tva_fx_quant of their own (y, y^2, Phi, X_0, the series' g, MzX, the secant). The prologue (NP steps)
 // runs once per request, then the wheel steps (NW each) run for wheel 0, 1, .., Wheels-1 in
 // turn: done_o after edge 1 + NP + Wheels NW (hls/alloc/cycle_model.hpp setup_cycles(), same
 // step tables).
@@ -35,35 +35,42 @@
 //     6       D = Mz_ref ScaGain into the SCA warm start (tva_setup_sca, result one edge later)
 //     7       b Ts = BTsCoef / V
 //   wheel steps (wheel i's step s written at edge 2 + NP + NW i + s)
-//     0       dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o
-//     1, 2    arg = pkx3 dfz;  lin = pkx1 + pkx2 dfz
-//     3 .. 7  exp_small(arg): z = arg log2 e, t, t^2, t/6, t^3/6
-//     8       coef = c1 + c2 (kappa + 1);  exp_small's polynomial 1 + t + t^2/2 + t^3/6
-//     9       exp_small: ROM x polynomial
-//     10      exp(arg) = 2^f << m (shift, round, clamp; no product)
-//     11      h = lin exp(arg)
-//     12      Ck = Fz h -> ck_o;  h normalised for 1/h
-//     13 .. 16  1/h: two Newton steps
-//     17      1/h = y 2^q, rounded into InvHT
-//     18      coef Ck (exact)
-//     19      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
-//     20      gain = +-(d/2) Ck -> gain_o
-//     21      y = coef Ck / V
-//     22      exp_neg: -z = -y log2 e;  y normalised for 1/y
-//     23 .. 30  1/y's Newton steps (23, 25, 27, 29) interleaved with exp_neg's t (24), t^2
-//             (26), t/6 (28), t^3/6 (30)
-//     31      1/y = y 2^q, rounded into InvYT;  exp_neg's polynomial
-//     32      exp_neg: ROM x polynomial
-//     33      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp)
-//     34      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-//     35, 36  series y^2 / 6, y^3 / 24 (exact)
-//     37      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
-//     38      Gamma = b Ts g -> gamma_o (G_0)
-//     38 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
-//     38 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
-//     38 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
-//     39 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
-//                   Wheels-1 rounds it -> mzx_o;  NW = 38 + 4H (50), SetupCycles = 1 + 8 + 4 NW
+//     0       dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o;  |kappa| normalised, seed of 1/|kappa|
+//     1 .. 4  1/|kappa|: two Newton steps
+//     5       1/|kappa| = y 2^q, rounded into InvKappaT
+//     6, 7    arg = pkx3 dfz;  lin = pkx1 + pkx2 dfz
+//     8 .. 12 exp_small(arg): z = arg log2 e, t, t^2, t/6, t^3/6
+//     13      coef = c1 + c2 (kappa + 1);  exp_small's polynomial 1 + t + t^2/2 + t^3/6
+//     14      exp_small: ROM x polynomial
+//     15      exp(arg) = 2^f << m (shift, round, clamp);  mu Fz (exact, MuFzT)
+//     16      h = lin exp(arg)
+//     17      Kx = Fz h;  h normalised for 1/h
+//     18 .. 21  1/h: two Newton steps
+//     22      1/h = y 2^q, rounded into InvHT
+//     23      |kappa| h (exact) > mu: past the linear tyre's friction limit (and Fz > 0)
+//     24      Ck = CkT(mu Fz (1/|kappa|)) past the limit, else Kx -> ck_o (secant stiffness)
+//     25      coef Ck (exact)
+//     26      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
+//     27      gain = +-(d/2) Ck -> gain_o
+//     28      y = coef Ck / V
+//     29      exp_neg: -z = -y log2 e;  y normalised for 1/y
+//     30 .. 37  1/y's Newton steps (30, 32, 34, 36) interleaved with exp_neg's t (31), t^2
+//             (33), t/6 (35), t^3/6 (37)
+//     38      1/y = y 2^q, rounded into InvYT;  exp_neg's polynomial
+//     39      exp_neg: ROM x polynomial
+//     40      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp)
+//     41      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+//     42, 43  series y^2 / 6, y^3 / 24 (exact)
+//     44      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
+//     45      Gamma = b Ts g -> gamma_o (G_0)
+//     45 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
+//     45 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
+//     45 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
+//     46 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
+//                   Wheels-1 rounds it -> mzx_o;  NW = 45 + 4H (57), SetupCycles = 1 + 8 + 4 NW
+// Secant stiffness (pso_mpc.hpp prediction_stiffness()): the reciprocal takes |kappa| (KappaMagT,
+// left-aligned like V, h, y), the friction-limit test compares the exact |kappa| h with mu, and
+// the secant has a tva_fx_quant of its own (it drops more bits than the shared narrowing's R).
 // The polynomial of 2^f is summed in the step after t^3/6 (from registers), and each exp's
 // shift in a step of its own or beside another step's product, so that no clock holds a product
 // and a second carry chain after its rounding.
@@ -140,6 +147,14 @@ module tva_setup #(
   localparam int HW = tva_cfg_pkg::HW;
   localparam int HF = tva_cfg_pkg::HF;
   localparam int CkF = tva_cfg_pkg::CkF;
+  localparam int KMagW = tva_cfg_pkg::KappaMagW;
+  localparam int KMagF = tva_cfg_pkg::KappaMagF;
+  localparam int InvKW = tva_cfg_pkg::InvKappaW;
+  localparam int InvKF = tva_cfg_pkg::InvKappaF;
+  localparam int KhW = tva_cfg_pkg::KappaHW;
+  localparam int KhF = tva_cfg_pkg::KappaHF;
+  localparam int MuFzW = tva_cfg_pkg::MuFzW;
+  localparam int MuFzF = tva_cfg_pkg::MuFzF;
   localparam int CoefW = tva_cfg_pkg::ATsCoefW;
   localparam int CoefF = tva_cfg_pkg::ATsCoefF;
   localparam int YW = tva_cfg_pkg::YW;
@@ -223,45 +238,52 @@ module tva_setup #(
   localparam int NP   = 8;
   // Wheel steps (wheel i runs step s while on_q[s] and wh_q = i, i = 0..Wheels-1 in turn; the
   // names are those of kSetupWheelBodySteps, then the response form, 4 Horizon steps).
-  localparam int SDfz  = 0;   // dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o
-  localparam int SArg  = 1;   // arg = pkx3 dfz
-  localparam int SLin  = 2;   // lin = pkx1 + pkx2 dfz
-  localparam int SZs   = 3;   // exp_small: z = arg log2 e -> f, m
-  localparam int STs   = 4;   //   t = (f - k/64) ln 2
-  localparam int ST2s  = 5;   //   t^2
-  localparam int STss  = 6;   //   t / 6 (exact)
-  localparam int ST3s  = 7;   //   t^3 / 6
-  localparam int SCoef = 8;   // coef = c1 + c2 (kappa + 1);  exp_small's polynomial (no product)
-  localparam int SE2s  = 9;   //   2^(k/64) polynomial
-  localparam int SEs   = 10;  //   exp(arg) = 2^f << m (shift, round, clamp; the engine idles)
-  localparam int SH    = 11;  // h = lin exp(arg)
-  localparam int SCk   = 12;  // Ck = Fz h -> ck_o;  h normalised, seed of 1/h
-  localparam int SMyh1 = 13;  // 1/h Newton 1: m y
-  localparam int SNyh1 = 14;  //               y (2 - m y)
-  localparam int SMyh2 = 15;  // 1/h Newton 2: m y
-  localparam int SNyh2 = 16;  //               y (2 - m y)
-  localparam int SDnh  = 17;  // 1/h = y 2^q (denormalised, rounded)
-  localparam int SP    = 18;  // coef Ck (exact)
-  localparam int SKl   = 19;  // klim = min(kappa_max, mu / h) -> klim_o
-  localparam int SGn   = 20;  // gain = +-(d/2) Ck -> gain_o
-  localparam int SY    = 21;  // y = coef Ck / V
-  localparam int SZn   = 22;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
-  localparam int SMyy1 = 23;  // 1/y Newton 1: m y
-  localparam int STn   = 24;  // exp_neg t
-  localparam int SNyy1 = 25;  // 1/y Newton 1: y (2 - m y)
-  localparam int ST2n  = 26;  // exp_neg t^2
-  localparam int SMyy2 = 27;  // 1/y Newton 2: m y
-  localparam int STsn  = 28;  // exp_neg t / 6
-  localparam int SNyy2 = 29;  // 1/y Newton 2: y (2 - m y)
-  localparam int ST3n  = 30;  // exp_neg t^3 / 6
-  localparam int SDny  = 31;  // 1/y = y 2^q (denormalised, rounded);  exp_neg's polynomial
-  localparam int SE2n  = 32;  // exp_neg 2^(k/64) polynomial
-  localparam int SY2   = 33;  // series y^2;  exp(-y) = 2^f >> s (shift, no product)
-  localparam int SY3   = 34;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-  localparam int ST2   = 35;  // series y^2 / 6 (exact)
-  localparam int ST3   = 36;  // series y^3 / 24 (exact)
-  localparam int SG    = 37;  // g = series or (1 - exp(-y)) / y
-  localparam int SGam  = 38;  // Gamma = b Ts g -> gamma_o (G_0)
+  localparam int SDfz  = 0;   // dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o;  |kappa| normalised
+  localparam int SMyk1 = 1;   // 1/|kappa| Newton 1: m y
+  localparam int SNyk1 = 2;   //                     y (2 - m y)
+  localparam int SMyk2 = 3;   // 1/|kappa| Newton 2: m y
+  localparam int SNyk2 = 4;   //                     y (2 - m y)
+  localparam int SDnk  = 5;   // 1/|kappa| = y 2^q (denormalised, rounded)
+  localparam int SArg  = 6;   // arg = pkx3 dfz
+  localparam int SLin  = 7;   // lin = pkx1 + pkx2 dfz
+  localparam int SZs   = 8;   // exp_small: z = arg log2 e -> f, m
+  localparam int STs   = 9;   //   t = (f - k/64) ln 2
+  localparam int ST2s  = 10;  //   t^2
+  localparam int STss  = 11;  //   t / 6 (exact)
+  localparam int ST3s  = 12;  //   t^3 / 6
+  localparam int SCoef = 13;  // coef = c1 + c2 (kappa + 1);  exp_small's polynomial (no product)
+  localparam int SE2s  = 14;  //   2^(k/64) polynomial
+  localparam int SEs   = 15;  //   exp(arg) = 2^f << m (shift, round, clamp);  mu Fz (exact)
+  localparam int SH    = 16;  // h = lin exp(arg)
+  localparam int SCk   = 17;  // Kx = Fz h;  h normalised, seed of 1/h
+  localparam int SMyh1 = 18;  // 1/h Newton 1: m y
+  localparam int SNyh1 = 19;  //               y (2 - m y)
+  localparam int SMyh2 = 20;  // 1/h Newton 2: m y
+  localparam int SNyh2 = 21;  //               y (2 - m y)
+  localparam int SDnh  = 22;  // 1/h = y 2^q (denormalised, rounded)
+  localparam int SKh   = 23;  // |kappa| h > mu (exact): past the friction limit
+  localparam int SSec  = 24;  // Ck = secant mu Fz (1/|kappa|) or Kx -> ck_o
+  localparam int SP    = 25;  // coef Ck (exact)
+  localparam int SKl   = 26;  // klim = min(kappa_max, mu / h) -> klim_o
+  localparam int SGn   = 27;  // gain = +-(d/2) Ck -> gain_o
+  localparam int SY    = 28;  // y = coef Ck / V
+  localparam int SZn   = 29;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
+  localparam int SMyy1 = 30;  // 1/y Newton 1: m y
+  localparam int STn   = 31;  // exp_neg t
+  localparam int SNyy1 = 32;  // 1/y Newton 1: y (2 - m y)
+  localparam int ST2n  = 33;  // exp_neg t^2
+  localparam int SMyy2 = 34;  // 1/y Newton 2: m y
+  localparam int STsn  = 35;  // exp_neg t / 6
+  localparam int SNyy2 = 36;  // 1/y Newton 2: y (2 - m y)
+  localparam int ST3n  = 37;  // exp_neg t^3 / 6
+  localparam int SDny  = 38;  // 1/y = y 2^q (denormalised, rounded);  exp_neg's polynomial
+  localparam int SE2n  = 39;  // exp_neg 2^(k/64) polynomial
+  localparam int SY2   = 40;  // series y^2;  exp(-y) = 2^f >> s (shift, no product)
+  localparam int SY3   = 41;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
+  localparam int ST2   = 42;  // series y^2 / 6 (exact)
+  localparam int ST3   = 43;  // series y^3 / 24 (exact)
+  localparam int SG    = 44;  // g = series or (1 - exp(-y)) / y
+  localparam int SGam  = 45;  // Gamma = b Ts g -> gamma_o (G_0)
   //   SGam + 1 + 2m      M_m = g G_m -> mc_o (m = 0..H-1)
   //   SGam + 2k          G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
   //   SX0 + 2j           X_{j+1} = Phi X_j -> xs_o (j = 0..H-1, X_0 = x0)
@@ -348,6 +370,12 @@ module tva_setup #(
     end
   end
   assign fz_zero = fz_w == '0;
+  // |kappa| (KappaMagT: KappaT's pattern unsigned, so |min| is exact)
+  logic [KMagW-1:0] kmag;
+  assign kmag = kappa_w[KappaW-1] ? KMagW'(KappaW'(0) - kappa_w) : KMagW'(kappa_w);
+  if (KMagW != KappaW || KMagF != KappaF) begin : g_check_kmag
+    $error("tva_setup: KappaMagT is KappaT's pattern unsigned (config.hpp)");
+  end
 
   // ---------------------------------------------------------------- the product engine
   // One exact signed product ea x eb per clock (ea unsigned, EaW bits; eb signed, EbW bits):
@@ -358,7 +386,7 @@ module tva_setup #(
   // exact product (the ac_fixed product: AW + BW bits, the fraction bits added), which its own
   // narrowing (tva_fx_quant or the unit's rounding) turns into its register's type.
   localparam int LimbW = 18;                  // one Stratix III 18x18 multiplier operand
-  localparam int EaW = 2 * LimbW;             // widest A operand: 33 (Newton y, unsigned)
+  localparam int EaW = 2 * LimbW;             // widest A operand: 36 (mu Fz of the secant, unsigned)
   localparam int EbW = 3 * LimbW;             // widest B operand: 53 (coef Ck, unsigned)
   localparam int EpW = EaW + EbW;
   logic [EaW-1:0] ea;
@@ -378,7 +406,7 @@ module tva_setup #(
   // of ep; one rounding (AC_RND) of ep from bit NqR and one clamp (AC_SAT) to the step's output
   // width and signedness give nq_out, which the step's register takes (its low bits).
   localparam int NqOW1 = (MzW > InvSpeedW) ? MzW : InvSpeedW;
-  localparam int NqOW2 = (InvHW > InvYW) ? InvHW : InvYW;
+  localparam int NqOW2 = (InvHW > InvYW) ? ((InvHW > InvKW) ? InvHW : InvKW) : ((InvYW > InvKW) ? InvYW : InvKW);
   localparam int NqOW3 = (CkW > XAccW) ? CkW : XAccW;
   localparam int NqOW4 = (HW > GRatioW) ? HW : GRatioW;
   localparam int NqOW5 = (NqOW1 > NqOW2) ? NqOW1 : NqOW2;
@@ -432,7 +460,7 @@ module tva_setup #(
   // writes m, {x == 0, q} and the seed y0; each Newton step is two engine steps (m y into
   // RecipCorr, AC_RND / AC_SAT, corr = 2 - m y clamped at 0; y corr into RecipNr, AC_RND /
   // AC_SAT); a denormalising step per format (below) reads y and q.
-  localparam int RecCoreW = (SpeedW > HW) ? ((SpeedW > YW) ? SpeedW : YW) : ((HW > YW) ? HW : YW);
+  localparam int RecCoreW = (SpeedW > HW) ? ((SpeedW > YW) ? SpeedW : YW) : ((HW > YW) ? HW : YW);  // >= KMagW (checked)
   localparam int RecQW = $clog2(RecCoreW);
   localparam int RecQzW = RecQW + 1;
   localparam int PmW = RecCoreW + NrW;              // m y, exact, (RecCoreW-1) + NrF frac bits
@@ -441,7 +469,7 @@ module tva_setup #(
   localparam int PyW = NrW + CoW;                   // y corr, exact, NrF + CoF frac bits
   localparam int PyRW = PyW - CoF + 1;
   localparam logic [CoW-1:0] Two = CoW'(1) << (CoF + 1);
-  if (DMy < 1 || NrF < SdF || NrW - NrF < SdW - SdF || tva_cfg_pkg::RecipNewtonSteps != 2) begin : g_check_recip
+  if (DMy < 1 || NrF < SdF || NrW - NrF < SdW - SdF || tva_cfg_pkg::RecipNewtonSteps != 2 || KMagW > RecCoreW) begin : g_check_recip
     $error("tva_setup: reciprocal word lengths or Newton steps outside what the step table is written for");
   end
   logic                 rec_norm, rec_my, rec_ny;
@@ -455,12 +483,15 @@ module tva_setup #(
   logic [HW-1:0]        h_q;
   logic [YW-1:0]        y_q;
   assign v_c = (req_v_q < VMin) ? VMin : req_v_q;
-  assign rec_norm = pon_q[PNv] || on_q[SCk] || on_q[SZn];
-  assign rec_my = pon_q[PMy1] || pon_q[PMy2] || on_q[SMyh1] || on_q[SMyh2] || on_q[SMyy1] || on_q[SMyy2];
-  assign rec_ny = pon_q[PNy1] || pon_q[PNy2] || on_q[SNyh1] || on_q[SNyh2] || on_q[SNyy1] || on_q[SNyy2];
+  assign rec_norm = pon_q[PNv] || on_q[SDfz] || on_q[SCk] || on_q[SZn];
+  assign rec_my = pon_q[PMy1] || pon_q[PMy2] || on_q[SMyk1] || on_q[SMyk2] || on_q[SMyh1] || on_q[SMyh2]
+               || on_q[SMyy1] || on_q[SMyy2];
+  assign rec_ny = pon_q[PNy1] || pon_q[PNy2] || on_q[SNyk1] || on_q[SNyk2] || on_q[SNyh1] || on_q[SNyh2]
+               || on_q[SNyy1] || on_q[SNyy2];
   always_comb begin
     rec_x = {y_q, {(RecCoreW - YW){1'b0}}};
     if (pon_q[PNv]) rec_x = {v_c, {(RecCoreW - SpeedW){1'b0}}};
+    else if (on_q[SDfz]) rec_x = RecCoreW'({kmag, {(RecCoreW - KMagW){1'b0}}});
     else if (on_q[SCk]) rec_x = {h_q, {(RecCoreW - HW){1'b0}}};
     rq_d = '0;
     for (int k = 0; k < RecCoreW; k++) begin
@@ -503,20 +534,25 @@ module tva_setup #(
   localparam int BigVF = NrF + (SpeedW - tva_cfg_pkg::SpeedF) - 1;
   localparam int BigHW = NrW + HW - 1;
   localparam int BigHF = NrF + (HW - HF) - 1;
+  localparam int BigKW = NrW + KMagW - 1;
+  localparam int BigKF = NrF + (KMagW - KMagF) - 1;
   localparam int BigYW = NrW + YW - 1;
   localparam int BigYF = NrF + (YW - YF) - 1;
   logic [InvSpeedW-1:0] inv_v_d, inv_v;
   logic [InvHW-1:0]     inv_h_d, inv_h;
   logic [InvYW-1:0]     inv_y_d, inv_y;
+  logic [InvKW-1:0]     inv_k_d, inv_k;
   assign inv_v_d = nq_out[InvSpeedW-1:0];  // shared narrowing (below)
   assign inv_h_d = nq_out[InvHW-1:0];  // shared narrowing (below)
   assign inv_y_d = nq_out[InvYW-1:0];  // shared narrowing (below)
+  assign inv_k_d = nq_out[InvKW-1:0];  // shared narrowing (below)
   logic rec_dn;
-  assign rec_dn = pon_q[PDnv] || on_q[SDnh] || on_q[SDny];
+  assign rec_dn = pon_q[PDnv] || on_q[SDnk] || on_q[SDnh] || on_q[SDny];
   always_ff @(posedge clk_i) begin
     if (pon_q[PDnv]) inv_v <= rec_zero ? '1 : inv_v_d;
     if (on_q[SDnh]) inv_h <= rec_zero ? '1 : inv_h_d;
     if (on_q[SDny]) inv_y <= rec_zero ? '1 : inv_y_d;
+    if (on_q[SDnk]) inv_k <= rec_zero ? '1 : inv_k_d;  // |kappa| = 0: unused (never past the limit)
   end
 
   // b Ts = BTsCoef / V
@@ -712,11 +748,29 @@ module tva_setup #(
   logic [HW-1:0] h_d;
   assign h_d = nq_out[HW-1:0];  // shared narrowing (below)
 
-  // Ck = Fz h
+  // Kx = Fz h (Ck below the friction limit)
   localparam int CkPW = FzW + HW;
   localparam int CkPF = FzF + HF;
   logic [CkW-1:0] ck_d, ck_q;
   assign ck_d = nq_out[CkW-1:0];  // shared narrowing (below)
+
+  // secant stiffness (pso_mpc.hpp prediction_stiffness()): mu Fz exact at SEs (the engine forms
+  // (mu << ShKl) Fz, SKl's and SDfz's operands); past = Fz > 0 and |kappa| h > mu, exact, at SKh;
+  // at SSec Ck = CkT(mu Fz (1/|kappa|)) (AC_RND, AC_SAT) if past, else Kx (ck_q from SCk)
+  localparam int SecPW = MuFzW + InvKW;
+  localparam int SecPF = MuFzF + InvKF;
+  logic [MuFzW-1:0] mufz_q;
+  logic             past, past_q;
+  logic [CkW-1:0]   sec_d, ck_sel;
+  assign past = !fz_zero && (ep[KhW-1:0] > (KhW'(req_mu_q) << (KhF - tva_cfg_pkg::MuF)));
+  tva_fx_quant #(.InW(SecPW), .InF(SecPF), .InS(1'b0), .OutW(CkW), .OutF(CkF), .OutS(1'b0), .Round(1), .Sat(1'b1)) u_sec_q (
+    .a_i(ep[SecPW-1:0]), .y_o(sec_d));
+  assign ck_sel = past_q ? sec_d : ck_q;
+  if (MuFzW != MuW + FzW || MuFzF != tva_cfg_pkg::MuF + FzF || KhW != KMagW + HW || KhF != KMagF + HF
+      || KhF < tva_cfg_pkg::MuF || MuFzW > EaW || InvKW >= EbW || SecPW > EpW
+      || tva_cfg_pkg::KappaHS != 0 || tva_cfg_pkg::MuFzS != 0 || tva_cfg_pkg::InvKappaS != 0) begin : g_check_secant
+    $error("tva_setup: secant stiffness types differ from what the steps are written for (pso_mpc.hpp)");
+  end
 
   // coef Ck (exact)
   localparam int PPW = CoefW + CkW;
@@ -849,6 +903,7 @@ module tva_setup #(
   localparam int DInvV = BigVF - InvSpeedF;
   localparam int DInvH = BigHF - tva_cfg_pkg::InvHF;
   localparam int DInvY = BigYF - tva_cfg_pkg::InvYF;
+  localparam int DInvK = BigKF - InvKF;
   localparam int DBts = BtsPF - tva_cfg_pkg::BTsF;
   localparam int DArg = ArgPF - tva_cfg_pkg::ExpArgF;
   localparam int DH = HPF - HF;
@@ -880,14 +935,16 @@ module tva_setup #(
   localparam int NqR11 = (NqR7 > DXj) ? ((NqR7 > NqR16) ? NqR7 : NqR16) : ((DXj > NqR16) ? DXj : NqR16);
   localparam int NqR12 = (NqR8 > NqR9) ? NqR8 : NqR9;
   localparam int NqR13 = (NqR10 > NqR11) ? NqR10 : NqR11;
-  localparam int NqR = (NqR12 > NqR13) ? NqR12 : NqR13;
+  localparam int NqR = (NqR12 > NqR13) ? ((NqR12 > DInvK) ? NqR12 : DInvK) : ((NqR13 > DInvK) ? NqR13 : DInvK);
   localparam int ShMzr = NqR - DMzr, ShInvV = NqR - DInvV, ShInvH = NqR - DInvH, ShInvY = NqR - DInvY;
   localparam int ShBts = NqR - DBts, ShArg = NqR - DArg, ShH = NqR - DH, ShCk = NqR - DCk;
   localparam int ShKl = NqR - DKl, ShGn = NqR - DGn, ShGr = NqR - DGr, ShGam = NqR - DGam;
-  localparam int ShGk = NqR - DGk, ShMm = NqR - DMm, ShXj = NqR - DXj;
+  localparam int ShGk = NqR - DGk, ShMm = NqR - DMm, ShXj = NqR - DXj, ShInvK = NqR - DInvK;
+  // 1/|kappa|'s denormalisation shares 1/h's operand shift when their D agree (config.hpp InvKappaT)
+  localparam bit InvKShH = ShInvK == ShInvH;
   localparam int ShDfz = NqR - DDfz, ShLin = NqR - DLin, ShCoef = NqR - DCoef, ShY3 = NqR - DY3;
   // every shifted operand must fit its engine operand (unsigned ones below the sign bit)
-  if (DMzr < 1 || DInvV < 1 || DInvH < 1 || DInvY < 1 || DBts < 1 || DArg < 1 || DH < 1 || DCk < 1
+  if (DMzr < 1 || DInvV < 1 || DInvH < 1 || DInvY < 1 || DInvK < 1 || NrW + ShInvK >= EbW || NqOW < InvKW || DBts < 1 || DArg < 1 || DH < 1 || DCk < 1
       || DKl < 1 || DGn < 1 || DGr < 1 || DGam < 1 || DGk < 1 || DMm < 1 || DXj < 1
       || MzRefW + ShMzr > EbW || NrW + ShInvV >= EbW || NrW + ShInvH >= EbW || NrW + ShInvY >= EbW
       || tva_cfg_pkg::BTsCoefW + ShBts >= EaW || tva_cfg_pkg::Pkx3W + ShArg > EaW || LinW + ShH >= EaW
@@ -904,7 +961,8 @@ module tva_setup #(
   // the shifted products' widths (one more bit: a sign for the unsigned ones): ep's bits up to
   // NqTop hold them all; one more bit for the rounding increment
   localparam int NqT1 = (MzPW + ShMzr > BigVW + ShInvV) ? MzPW + ShMzr : BigVW + ShInvV;
-  localparam int NqT2 = (BigHW + ShInvH > BigYW + ShInvY) ? BigHW + ShInvH : BigYW + ShInvY;
+  localparam int NqT2a = (BigHW + ShInvH > BigYW + ShInvY) ? BigHW + ShInvH : BigYW + ShInvY;
+  localparam int NqT2 = (NqT2a > BigKW + ShInvK) ? NqT2a : BigKW + ShInvK;
   localparam int NqT3 = (BtsPW + ShBts > ArgPW + ShArg) ? BtsPW + ShBts : ArgPW + ShArg;
   localparam int NqT4 = (HPW + ShH > CkPW + ShCk) ? HPW + ShH : CkPW + ShCk;
   localparam int NqT5 = (KlPW + ShKl > GnPW + ShGn) ? KlPW + ShKl : GnPW + ShGn;
@@ -940,11 +998,12 @@ module tva_setup #(
   assign nq_r = NqW'(signed'(ep[NqTop-1:NqR])) + nq_k + NqW'(ep[NqR-1]);  // AC_RND
   // AC_SAT: in range when the bits from TopLo (OutW - 1 signed, OutW unsigned) up repeat the sign
   // and, unsigned, the sign is 0 (as tva_fx_quant); mask marks the bits from TopLo up.
-  logic n_mzr, n_inv_v, n_inv_h, n_inv_y, n_bts, n_arg, n_h, n_ck, n_kl, n_gn, n_gr, n_gam;
+  logic n_mzr, n_inv_v, n_inv_h, n_inv_y, n_inv_k, n_bts, n_arg, n_h, n_ck, n_kl, n_gn, n_gr, n_gam;
   assign n_mzr = pon_q[PNv];
   assign n_inv_v = pon_q[PDnv];
   assign n_inv_h = on_q[SDnh];
   assign n_inv_y = on_q[SDny];
+  assign n_inv_k = on_q[SDnk];
   assign n_bts = pon_q[PBts];
   assign n_arg = on_q[SArg];
   assign n_h = on_q[SH];
@@ -972,6 +1031,7 @@ module tva_setup #(
     if (n_inv_v) begin nq_mask = nq_mask | ('1 << InvSpeedW); nq_max = nq_max | NqOW'({InvSpeedW{1'b1}}); end
     if (n_inv_h) begin nq_mask = nq_mask | ('1 << InvHW); nq_max = nq_max | NqOW'({InvHW{1'b1}}); end
     if (n_inv_y) begin nq_mask = nq_mask | ('1 << InvYW); nq_max = nq_max | NqOW'({InvYW{1'b1}}); end
+    if (n_inv_k) begin nq_mask = nq_mask | ('1 << InvKW); nq_max = nq_max | NqOW'({InvKW{1'b1}}); end
     if (n_bts) begin nq_mask = nq_mask | ('1 << BTsW); nq_max = nq_max | NqOW'({BTsW{1'b1}}); end
     if (n_lin) begin nq_mask = nq_mask | ('1 << LinW); nq_max = nq_max | NqOW'({LinW{1'b1}}); end
     if (n_coef) begin nq_mask = nq_mask | ('1 << CoefW); nq_max = nq_max | NqOW'({CoefW{1'b1}}); end
@@ -1019,8 +1079,9 @@ module tva_setup #(
     ea = ea | ({EaW{rec_my}} & EaW'(ry_q)); eb = eb | ({EbW{rec_my}} & EbW'(rm_q));
     ea = ea | ({EaW{rec_ny}} & EaW'(ry_q)); eb = eb | ({EbW{rec_ny}} & EbW'(corr_q));
     ea = ea | ({EaW{rec_dn}} & EaW'(rec_pow));  // N (the shift by format on y)
-    eb = eb | ({EbW{n_inv_v}} & (EbW'(ry_q) << ShInvV)) | ({EbW{n_inv_h}} & (EbW'(ry_q) << ShInvH))
-            | ({EbW{n_inv_y}} & (EbW'(ry_q) << ShInvY));
+    eb = eb | ({EbW{n_inv_v}} & (EbW'(ry_q) << ShInvV))
+            | ({EbW{n_inv_h || (InvKShH && n_inv_k)}} & (EbW'(ry_q) << ShInvH))
+            | ({EbW{n_inv_y}} & (EbW'(ry_q) << ShInvY)) | ({EbW{!InvKShH && n_inv_k}} & (EbW'(ry_q) << ShInvK));
     // exp2_frac (both exps)
     ea = ea | ({EaW{exp_t}} & EaW'(ef_q[LoW-1:0])); eb = eb | ({EbW{exp_t}} & EbW'(Ln2));
     ea = ea | ({EaW{exp_t2}} & EaW'(et_q)); eb = eb | ({EbW{exp_t2}} & EbW'(et_q));
@@ -1029,7 +1090,7 @@ module tva_setup #(
     ea = ea | ({EaW{exp_e2}} & EaW'(rom)); eb = eb | ({EbW{exp_e2}} & EbW'(epoly_q));
     // wheel steps
     ea = ea | ({EaW{on_q[SDfz]}} & (EaW'(InvFz0) << ShDfz));  // N
-    eb = eb | ({EbW{on_q[SDfz]}} & EbW'(fz_w));
+    eb = eb | ({EbW{on_q[SDfz] || on_q[SEs]}} & EbW'(fz_w));  // SEs: mu Fz (ea below, SKl's)
     ea = ea | ({EaW{on_q[SArg]}} & (EaW'(Pkx3Mag) << ShArg));  // N
     eb = eb | ({EbW{on_q[SArg]}} & (Pkx3Neg ? EbW'(dfz_n) : EbW'(signed'(dfz_q))));
     ea = ea | ({EaW{on_q[SLin]}} & (EaW'(Pkx2Mag) << ShLin));  // N
@@ -1040,9 +1101,11 @@ module tva_setup #(
     ea = ea | ({EaW{on_q[SH]}} & (EaW'(lin_q) << ShH));  // N
     eb = eb | ({EbW{on_q[SH]}} & EbW'(e_q));
     ea = ea | ({EaW{on_q[SCk]}} & (EaW'(fz_w) << ShCk));  // N
-    eb = eb | ({EbW{on_q[SCk]}} & EbW'(h_q));
+    eb = eb | ({EbW{on_q[SCk] || on_q[SKh]}} & EbW'(h_q));
+    ea = ea | ({EaW{on_q[SKh]}} & EaW'(kmag));  // |kappa| h
+    ea = ea | ({EaW{on_q[SSec]}} & EaW'(mufz_q)); eb = eb | ({EbW{on_q[SSec]}} & EbW'(inv_k));  // the secant
     ea = ea | ({EaW{on_q[SP]}} & EaW'(coef_q)); eb = eb | ({EbW{on_q[SP]}} & EbW'(ck_q));
-    ea = ea | ({EaW{on_q[SKl]}} & (EaW'(req_mu_q) << ShKl));  // N
+    ea = ea | ({EaW{on_q[SKl] || on_q[SEs]}} & (EaW'(req_mu_q) << ShKl));  // N (SEs: mu Fz, exact)
     eb = eb | ({EbW{on_q[SKl]}} & EbW'(inv_h));
     ea = ea | ({EaW{on_q[SGn]}} & (EaW'(HalfTrack) << ShGn));  // N
     eb = eb | ({EbW{on_q[SGn]}} & EbW'(ck_q));
@@ -1075,6 +1138,9 @@ module tva_setup #(
     if (on_q[SCoef]) coef_q <= coef_d;
     if (on_q[SH]) h_q <= h_d;
     if (on_q[SCk]) ck_q <= ck_d;
+    if (on_q[SEs]) mufz_q <= ep[ShKl +: MuFzW];
+    if (on_q[SKh]) past_q <= past;
+    if (on_q[SSec]) ck_q <= ck_sel;
     if (on_q[SP]) p_q <= ep[PPW-1:0];
     if (on_q[SGn]) gain_q <= gain_d;
     if (on_q[SGn]) gmag_q <= gn_d;
@@ -1098,7 +1164,7 @@ module tva_setup #(
     assign sel = wh_q == WIdxW'(w);
     always_ff @(posedge clk_i) begin
       if (sel && on_q[SDfz]) tprev_o[w*TorqueW +: TorqueW] <= tprev_d;
-      if (sel && on_q[SCk]) ck_o[w*CkW +: CkW] <= ck_d;
+      if (sel && on_q[SSec]) ck_o[w*CkW +: CkW] <= ck_sel;
       if (sel && on_q[SGn]) begin
               gain_o[w*GainW +: GainW] <= gain_d;
       end

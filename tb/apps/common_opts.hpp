@@ -14,6 +14,10 @@ inline void add_pso_options(Parser& p) {
   p.option("particles", "N", "PSO swarm size of mpc_golden (default from mpc_config.hpp)");
   p.option("iterations", "N", "PSO iterations of mpc_golden (default from mpc_config.hpp)");
   p.option("seed", "N", "PSO random seed of mpc_golden");
+  p.option("inertia", "W", "PSO inertia w of mpc_golden");
+  p.option("c1", "C", "PSO cognitive acceleration c1 of mpc_golden");
+  p.option("c2", "C", "PSO social acceleration c2 of mpc_golden");
+  p.option("vmax-frac", "F", "PSO velocity clamp of mpc_golden, fraction of the range 4 Te_max");
 }
 
 inline PsoConfig pso_from(const Parser& p) {
@@ -21,6 +25,10 @@ inline PsoConfig pso_from(const Parser& p) {
   if (auto v = p.integer("particles", 1, 4096)) c.particles = static_cast<int>(*v);
   if (auto v = p.integer("iterations", 1, 100000)) c.iterations = static_cast<int>(*v);
   if (auto v = p.integer("seed", 0, (1LL << 62))) c.seed = static_cast<std::uint64_t>(*v);
+  if (auto v = p.num("inertia", 0.0, 1.5)) c.inertia = *v;
+  if (auto v = p.num("c1", 0.0, 4.0)) c.c1 = *v;
+  if (auto v = p.num("c2", 0.0, 4.0)) c.c2 = *v;
+  if (auto v = p.num("vmax-frac", 1e-4, 1.0)) c.vmax_frac = *v;
   return c;
 }
 

@@ -20,14 +20,15 @@ TEST(CycleModel, SolveFitsTheBudget) {
                    kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
   // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 8 prologue
-  // steps, then 38 + 4 H = 50 engine steps per wheel: 1 + 8 + 4 x 50 = 209 cycles (wheel 3's
-  // MzX_3 is the last output); the swarm (I + 1)(T P + L) + final = 65 x (6 x 16 + 14) + 2 = 7152.
+  // steps, then 45 + 4 H = 57 engine steps per wheel (38 for the model with Kx, 7 more for the
+  // secant stiffness): 1 + 8 + 4 x 57 = 237 cycles (wheel 3's MzX_3 is the last output); the
+  // swarm (I + 1)(T P + L) + final = 65 x (6 x 16 + 14) + 2 = 7152.
   EXPECT_EQ(static_cast<int>(kSetupPrologueSteps.size()), 8);
-  EXPECT_EQ(setup_wheel_steps(), 50);
-  EXPECT_EQ(setup_cycles(), 209);
+  EXPECT_EQ(setup_wheel_steps(), 57);
+  EXPECT_EQ(setup_cycles(), 237);
   EXPECT_EQ(FxConfig::eval_interval, 2 * tva::kHorizon);  // half a horizon step per clock
   EXPECT_EQ(FxConfig::eval_latency, 14);                  // the stages of kEvalStages
-  EXPECT_EQ(c, 7361);
+  EXPECT_EQ(c, 7389);
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {

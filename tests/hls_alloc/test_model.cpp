@@ -98,6 +98,52 @@ TEST(FxModel, SetupMatchesGolden) {
   EXPECT_LE(worst_klim, 2.0);
 }
 
+// The secant stiffness (prediction_stiffness()): past the friction limit (Fz > 0 and
+// |kappa| h > mu, decided here in double from the design's own h: the 44-bit product is exact in
+// double) Ck must be the double mu Fz / |kappa| of the same quantised inputs within 2 LSB of CkT
+// (1/|kappa| to 1 LSB of InvKappaT = at most mu Fz 2^-24 < 2^-8, plus the final rounding), and
+// Kx = Fz h rounded once (0.5 LSB) below it. |kappa| 0.02 .. KappaT's max, mu 0.1 .. 1, loads up
+// to fz_max; setup_model()'s ck is the same value.
+TEST(FxModel, SecantStiffnessMatchesFormula) {
+  std::mt19937_64 g(31);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const double kmax = Cfg::KappaT(8.0).to_double();  // KappaT's max (saturated)
+  double worst_sec = 0, worst_kx = 0;
+  int past = 0, below = 0;
+  for (int k = 0; k < 20000; ++k) {
+    FxRequest r = quantise_request<Cfg>(realistic_requests(1, 1000 + k % 7, VehicleParams{})[0]);
+    r.mu = Cfg::MuT(0.1 + 0.9 * U(g));
+    for (int i = 0; i < kWheels; ++i) {
+      // log-uniform |kappa| in [0.02, max], both signs
+      const double mag = 0.02 * std::exp(U(g) * std::log(kmax / 0.02));
+      r.kappa[i] = Cfg::KappaT(U(g) < 0.5 ? -mag : mag);
+      r.fz[i] = Cfg::FzT(k % 11 == 0 ? 0.0 : U(g) * Cfg::fz_max);
+    }
+    if (k == 0) r.kappa[0] = from_raw<Cfg::KappaT>(-(1LL << (Cfg::KappaT::width - 1)));  // -8
+    const FxModel m = setup_model<Cfg>(r);
+    for (int i = 0; i < kWheels; ++i) {
+      const Cfg::HT h = tyre_h<Cfg>(r.fz[i]);
+      const Cfg::CkT ck = prediction_stiffness<Cfg>(r.kappa[i], r.fz[i], r.mu, h);
+      ASSERT_EQ(to_raw(ck), to_raw(m.ck[i]));
+      const double ak = std::abs(r.kappa[i].to_double());
+      const double fz = r.fz[i].to_double(), mu = r.mu.to_double();
+      if (fz > 0.0 && ak * h.to_double() > mu) {
+        ++past;
+        worst_sec = std::max(worst_sec, std::abs(ck.to_double() - mu * fz / ak) / lsb<Cfg::CkT>());
+      } else {
+        ++below;
+        worst_kx = std::max(worst_kx, std::abs(ck.to_double() - fz * h.to_double()) / lsb<Cfg::CkT>());
+      }
+    }
+  }
+  std::printf("[fx_model] secant Ck: %d wheels past the friction limit, worst %.3f LSB (CkT); Kx: %d wheels, "
+              "worst %.3f LSB\n", past, worst_sec, below, worst_kx);
+  EXPECT_GT(past, 10000);
+  EXPECT_GT(below, 1000);
+  EXPECT_LE(worst_sec, 2.0);
+  EXPECT_LE(worst_kx, 0.5);
+}
+
 TEST(FxModel, CostMatchesGoldenOnRandomPlans) {
   const VehicleParams p{};
   std::mt19937_64 g(21);

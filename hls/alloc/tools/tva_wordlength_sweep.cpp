@@ -40,9 +40,11 @@ constexpr double kTargetMedianPct = hls::kFxTargetMedianPct;
 constexpr double kTargetP99Pct = hls::kFxTargetP99Pct;
 constexpr double kMargin = hls::kWordLengthMargin;
 
-// Default request set: both paper scenarios recorded in closed loop with mpc_golden, the first
-// kDefaultPerScenario requests of each (3,000 in all).
-constexpr const char* kDefaultScenarios[] = {"dlc_mu0.8_80kmh", "dlc_mu0.3_60kmh"};
+// Default request set: the paper's two scenarios and its critical driving condition (the slip
+// penalty acting on measured spinning slips, the secant branch of the stiffness) recorded in
+// closed loop with mpc_golden, the first kDefaultPerScenario requests of each (4,500 in all).
+constexpr const char* kDefaultScenarios[] = {"dlc_mu0.8_80kmh", "dlc_mu0.3_60kmh",
+                                             "dlc_mu0.3_60kmh_traction"};
 constexpr std::size_t kDefaultPerScenario = 1500;
 // and kDefaultSlipLimited requests at the friction limit (slip_limited_requests).
 constexpr std::size_t kDefaultSlipLimited = 1000;
@@ -280,8 +282,8 @@ int run(int argc, char** argv) {
                  "with the golden PSO; writes sweep.csv and sweep.md.");
   ps.option("requests", "FILE.csv",
             "request CSV (golden/alloc/request_io.hpp format), replayed as one sequence; default: "
-            "1000 requests at the friction limit and dlc_mu0.8_80kmh and dlc_mu0.3_60kmh recorded "
-            "with mpc_golden, 1500 requests each");
+            "1000 requests at the friction limit and dlc_mu0.8_80kmh, dlc_mu0.3_60kmh and "
+            "dlc_mu0.3_60kmh_traction recorded with mpc_golden, 1500 requests each");
   ps.option("out", "DIR", "output folder (created if missing; default: current folder)");
   ps.flag("quiet", "no progress lines on stderr");
   ps.flag("help", "this text");

@@ -1,15 +1,18 @@
 // tva_setup (rtl/setup) against setup_model() of hls/alloc/pso_mpc.hpp: every field of FxModelT
 // bit for bit (with the response form gm, mc, xs, mzx), done_o exactly hls::setup_cycles() edges after the start (edge 1 = the request
 // register), outputs held until the next start. Requests: realistic ones (quality.hpp), random
-// ones over the validated range, raw bit patterns over the whole payload types, and edge cases
+// ones over the validated range, raw bit patterns over the whole payload types, wheels on both
+// sides of the friction limit of the secant stiffness (prediction_stiffness()), and edge cases
 // (loads 0 and max, speeds 0 / below the model minimum / max, mu 0 and max, kappa extremes,
 // Tt and t_prev beyond their limits, y on both sides of the series switch, Mz_ref extremes).
 // Requests follow one another back to back (start right after done_o) or after idle gaps, and
 // start_i is also pulsed while a set-up runs (it must be ignored).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 #include <random>
 #include <string>
@@ -373,14 +376,67 @@ Cfg::YT y_of(const FxRequest& r, int i) {
   const C::SpeedT v = r.v < v_min ? v_min : r.v;
   const C::InvSpeedT inv_v = fxm::recip<C::InvSpeedT>(v);
   const ac_fixed<2, 2, false> one = 1;
-  const C::DfzT dfz = r.fz[i] * from_raw<C::InvFz0T>(C::inv_fz0_raw) - one;
-  const C::ExpArgT arg = from_raw<C::Pkx3T>(C::pkx3_raw) * dfz;
-  const C::ExpSmallT e = fxm::exp_small<C::ExpSmallT>(arg);
-  const C::LinT lin = from_raw<C::Pkx1T>(C::pkx1_raw) + from_raw<C::Pkx2T>(C::pkx2_raw) * dfz;
-  const C::HT h = lin * e;
-  const C::CkT ck = r.fz[i] * h;
+  const C::CkT ck = prediction_stiffness<C>(r.kappa[i], r.fz[i], r.mu, tyre_h<C>(r.fz[i]));
   const C::ATsCoefT coef = from_raw<C::ATsC1T>(C::ats_c1_raw) + from_raw<C::ATsC2T>(C::ats_c2_raw) * (r.kappa[i] + one);
   return C::YT(coef * ck * inv_v);
+}
+
+// Whether wheel i of r is past the linear tyre's friction limit (the secant branch of
+// prediction_stiffness(): Fz > 0 and |kappa| h > mu; the double product is exact, 44 bits).
+bool past_limit(const FxRequest& r, int i) {
+  const double h = tyre_h<Cfg>(r.fz[i]).to_double();
+  return r.fz[i] != 0 && std::abs(r.kappa[i].to_double()) * h > r.mu.to_double();
+}
+
+// Requests for the secant stiffness: |kappa| from 0.02 to KappaT's max (both signs, and the
+// minimum -8), mu 0.1 .. 1, several loads; and wheels on both sides of the friction limit
+// |kappa| h = mu (the kappa raw where the exact test switches, found by bisection, and its
+// neighbours).
+std::vector<FxRequest> secant_requests() {
+  std::vector<FxRequest> out;
+  const FxRequest base = quantised(realistic_requests(1, 9, VehicleParams{})[0]);
+  const double loads[] = {300.0, 1500.0, 4000.0, 8000.0, Cfg::fz_max};
+  const double mus[] = {0.1, 0.3, 0.55, 0.8, 1.0};
+  const double slips[] = {0.02, 0.035, 0.06, 0.1, 0.2, 0.5, 1.0, 3.0, 7.9};
+  for (double mu : mus) {
+    for (double fz : loads) {
+      FxRequest r = base;
+      r.mu = Cfg::MuT(mu);
+      for (auto& f : r.fz) f = Cfg::FzT(fz);
+      for (std::size_t k = 0; k + 1 < std::size(slips); k += 2) {
+        r.kappa[0] = Cfg::KappaT(slips[k]);
+        r.kappa[1] = Cfg::KappaT(-slips[k]);
+        r.kappa[2] = Cfg::KappaT(slips[k + 1]);
+        r.kappa[3] = Cfg::KappaT(-slips[k + 1]);
+        out.push_back(r);
+      }
+      r.kappa[0] = max_val<Cfg::KappaT>();
+      r.kappa[1] = min_val<Cfg::KappaT>();
+      r.kappa[2] = Cfg::KappaT(slips[std::size(slips) - 1]);
+      r.kappa[3] = -lsb_val<Cfg::KappaT>();
+      out.push_back(r);
+      // The switch: the largest kappa raw > 0 still at or below the limit (kh grows with kappa).
+      long long lo = 0, hi = (1LL << (Cfg::KappaT::width - 1)) - 1;
+      r.kappa[0] = from_raw<Cfg::KappaT>(hi);
+      if (!past_limit(r, 0)) continue;
+      while (hi - lo > 1) {
+        const long long mid = (lo + hi) / 2;
+        r.kappa[0] = from_raw<Cfg::KappaT>(mid);
+        (past_limit(r, 0) ? hi : lo) = mid;
+      }
+      r.kappa[0] = from_raw<Cfg::KappaT>(lo);
+      r.kappa[1] = from_raw<Cfg::KappaT>(hi);
+      r.kappa[2] = from_raw<Cfg::KappaT>(-lo);
+      r.kappa[3] = from_raw<Cfg::KappaT>(-hi);
+      out.push_back(r);
+      r.kappa[0] = from_raw<Cfg::KappaT>(lo - 1);
+      r.kappa[1] = from_raw<Cfg::KappaT>(hi + 1);
+      r.kappa[2] = from_raw<Cfg::KappaT>(-(lo - 1));
+      r.kappa[3] = from_raw<Cfg::KappaT>(-(hi + 1));
+      out.push_back(r);
+    }
+  }
+  return out;
 }
 
 // Requests whose wheels sit just below, at and just above y = 2^small_y_log2: the load is scanned
@@ -448,6 +504,20 @@ TEST(RtlSetup, EdgeCases) {
   SetupBench b;
   const int n = b.run_all(reqs, 4);
   std::printf("[rtl_setup] edge cases: %d requests, %llu cycles\n", n, static_cast<unsigned long long>(b.cycles()));
+  EXPECT_EQ(n, static_cast<int>(reqs.size()));
+}
+
+TEST(RtlSetup, SecantStiffness) {
+  const std::vector<FxRequest> reqs = secant_requests();
+  int past = 0, below = 0;
+  for (const FxRequest& r : reqs)
+    for (int i = 0; i < kWheels; ++i) (past_limit(r, i) ? past : below) += 1;
+  EXPECT_GT(past, 200);
+  EXPECT_GT(below, 100);
+  SetupBench b;
+  const int n = b.run_all(reqs, 6);
+  std::printf("[rtl_setup] secant stiffness: %d requests (%d wheels past the friction limit, %d below)\n", n,
+              past, below);
   EXPECT_EQ(n, static_cast<int>(reqs.size()));
 }
 
