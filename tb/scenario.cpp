@@ -76,7 +76,7 @@ std::vector<Scenario> standard_scenarios() {
   // slope ... the motor torque keep close to saturation because of the effort of the control
   // input constraints". DECISION: the driver climbs the 17 % grade (from X = 200 m, reached at
   // about 9 s) on 90 % pedal: 1,800 Nm, 450 Nm a wheel on average against Te_max = 500 Nm, so
-  // the yaw moment of the upper controller pushes the outer wheels into saturation.
+  // the yaw moment of the upper controller pushes the outer wheels towards it.
   Scenario cl = hi;
   cl.name = "dlc_mu0.8_80kmh_climb";
   cl.pedal.position = 0.9;
