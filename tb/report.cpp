@@ -138,13 +138,14 @@ Json link_section(const std::vector<link::LinkStats>& fast, const Json& fast_run
   rates.push_back(link_rate_json(hl::kBaudSlow, {slow->stats()}));
   rates.push_back(link_rate_json(hl::kBaudFast, fast));
   j["rates"] = rates;
-  // Bit errors at 1e-4 in both directions.
+  // Bit errors at 1e-4 in both directions, in the critical driving condition (the slip penalty
+  // acting, a lost answer replaced by sca's allocation, which spins wheels there).
   link::LineFaults f;
   f.bit_error_rate = 1e-4;
   f.seed = 7;
   link::LineFaults fb = f;
   fb.seed = 8;
-  Scenario ber_sc = sc;
+  Scenario ber_sc = scenario_by_name("dlc_mu0.3_60kmh_traction");
   if (quick) ber_sc.duration = 1.5;
   auto ber = make_link_allocator(hl::kBaudFast, f, fb);
   const RunResult r = run_with(ber_sc, *ber, ControlParams{}, false,
@@ -156,6 +157,8 @@ Json link_section(const std::vector<link::LinkStats>& fast, const Json& fast_run
   bj["completed"] = r.metrics.completed;
   bj["yaw_stable"] = r.metrics.yaw_stable;
   bj["J1e"] = r.metrics.j1e;
+  bj["max_abs_kappa"] = r.metrics.max_abs_kappa;
+  bj["spin_time_max_s"] = r.metrics.spin_time_max_s;
   const auto ls = dynamic_cast<rtl::SimBoardTransport&>(ber->transport()).line().stats();
   bj["bits_flipped_to_board"] = static_cast<double>(ls.host_to_board.bits_flipped);
   bj["bits_flipped_to_host"] = static_cast<double>(ls.board_to_host.bits_flipped);

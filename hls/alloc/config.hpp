@@ -18,15 +18,16 @@
 // Multipliers. The pipelined cost evaluator is built from products whose operands are at most 18
 // bits signed (Stratix III 18x18 blocks) where the dynamic range allows: torques (18 b) squared,
 // Gamma, G and M (18 b) x torque (18 b), the PSO products (18 b x 16 b, 18 b x 19 b). The rounded
-// slip state of the dead zone is 22 bits (range +-16, LSB 2^-17): its square is a 36x36-mode
-// product, as is the terminal term's x(k+3)^2 (29 b). The set-up units run once per solve and use
-// up to 34-bit words.
+// slip state of the dead zone is 23 bits (range +-16, LSB 2^-18): its square is a 36x36-mode
+// product, as is the terminal term's x(k+3)^2 (29 b). The set-up runs once per solve on one
+// product engine and uses up to 41-bit words.
 //
-// DECISION (word lengths, tools/README.md): slip_frac 17, coef_width 18 = the smallest
+// DECISION (word lengths, tools/README.md): slip_frac 18, coef_width 18 = the smallest
 // configuration of the word-length sweep whose median and p99 cost gaps are both at least
-// kWordLengthMargin = 10 times below the targets (csim_quality.hpp; measured over 4,000 requests
-// of which 1,000 sit at the friction limit: median 0.0002 %, p99 0.26 % against 1 % / 3 %; 16
-// bits give p99 0.43 %). "Smallest" counts the slip state's bits first, then 18-bit multiplier
+// kWordLengthMargin = 10 times below the targets (csim_quality.hpp; measured over 5,500 requests:
+// 1,000 at the friction limit and the closed loops of dlc_mu0.8_80kmh, dlc_mu0.3_60kmh and the
+// critical dlc_mu0.3_60kmh_traction, where measured slips are past the limit: median 0.0002 %,
+// p99 0.25 % against 1 % / 3 %; 17 bits give p99 0.39 %). "Smallest" counts the slip state's bits first, then 18-bit multiplier
 // operands: a coefficient of 14 bits costs the same 18x18 block as one of 18, so 18 is kept (lower
 // p99). slip_frac sets the resolution of the slip penalty's dead zone (eq. (18)); x(k+j) and
 // Mz(k+j) themselves are exact (response form below).
@@ -114,7 +115,7 @@ inline constexpr PsoConfig kPso{};
 
 // Design parameters the sweep varies: fraction bits of the slip state, and width of the
 // per-solve model coefficients Phi, Gamma and the yaw-moment gain.
-template <int kSlipFracBits = 17, int kCoefWidth = 18>
+template <int kSlipFracBits = 18, int kCoefWidth = 18>
 struct FxConfigT {
   static constexpr int slip_frac_bits = kSlipFracBits;
   static constexpr int coef_width = kCoefWidth;

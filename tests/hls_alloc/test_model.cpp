@@ -177,7 +177,7 @@ TEST(FxModel, CostMatchesGoldenOnRandomPlans) {
   // The model coefficients are good to ~1e-4 relative (Gamma ~2e-4 at realistic loads, 18-bit
   // gains and M = g G); x(k+j) and Mz(k+j) are exact from them (response form); the tracking term
   // q (Mz_ref - Mz)^2 of a far-off random plan amplifies the yaw-moment error by
-  // Mz / (Mz_ref - Mz). Measured: worst 1.2e-3, mean 1.4e-4 (slip_frac 17; 2.1e-3 / 1.6e-4 at
+  // Mz / (Mz_ref - Mz). Measured: worst 1.15e-3, mean 1.37e-4 (slip_frac 18; 2.1e-3 / 1.6e-4 at
   // 16, where the dead zone of the few plans that reach it is coarser).
   EXPECT_LE(worst_rel, 2e-3);
   EXPECT_LE(sum_rel / n, 2e-4);

@@ -311,9 +311,14 @@ int run(int argc, char** argv) {
     source = *f;
   } else {
     seqs = default_requests(quiet);
+    std::string names;
+    for (const char* sc : kDefaultScenarios) {
+      if (!names.empty()) names.append(", ");
+      names.append(sc);
+    }
     source = std::to_string(kDefaultSlipLimited) +
              " requests at the friction limit (slip penalty active) and the closed-loop requests "
-             "of dlc_mu0.8_80kmh and dlc_mu0.3_60kmh recorded with mpc_golden, first " +
+             "of " + names + " recorded with mpc_golden, first " +
              std::to_string(kDefaultPerScenario) + " of each";
   }
   std::size_t n = 0;
