@@ -40,10 +40,13 @@
 // applied; sending them always would cost 9 bytes per request (83 us at 921,600 baud), sending
 // them never would make every step after a fault (and the first) solve a different problem.
 //
-// DECISION (wire ranges): chosen so that one request frame is 30 bytes and the loop
-// (first request bit to last response bit) fits 500 us at 921,600 baud: 30 + 15 bytes of 10 bits
-// = 488 us. The narrowed ranges hold every physical request of this vehicle: |kappa| <= 0.25 is
-// beyond the tyre's force peak (the slip penalty is fully active there), the heaviest static wheel
+// DECISION (wire ranges): chosen so that one request frame is 30 bytes: the frames of one loop
+// (first request bit to last response bit) take 30 + 15 bytes of 10 bits = 488 us at 921,600
+// baud, and the part of the solve the response header does not cover comes on top (the loop
+// latency in report.json "link"). The narrowed ranges hold every physical request of this
+// vehicle, a spinning wheel saturated: |kappa| <= 0.25 is beyond the tyre's force peak (the slip
+// penalty is fully active there; every model saturates the slip to this range,
+// allocator.hpp kRequestKappaSat), the heaviest static wheel
 // load is 3.7 kN (8192 N is 2.2 times it), 64 m/s is 230 km/h, and the largest yaw moment four
 // 500 Nm motors can produce is 4 Te_max d / (2 Re) = 4.9 kNm < 8192 Nm.
 //
@@ -52,8 +55,8 @@
 //                        (ReplyCode below), bits 7:4 0
 //   bytes 1..9  tc[4]    18 bits each, signed, LSB 2^-8 Nm (TorqueT), packed LSB first from
 //                        byte 1 bit 0; all zero in a refusal
-// STATUS is known after the set-up (hls::setup_cycles()), so the board sends SOF, SEQ, LEN and STATUS while
-// the swarm still runs; only tc and CRC wait for the solve.
+// The board sends SOF, SEQ and LEN while the allocator solves; STATUS, tc and CRC follow the
+// solve (rtl/board/tva_board_top.sv).
 #ifndef TVA_HLS_LINK_PROTOCOL_HPP
 #define TVA_HLS_LINK_PROTOCOL_HPP
 
@@ -159,7 +162,8 @@ static_assert(kSofIndex == 0 && kSeqIndex == kSofIndex + 1,
 
 // ---------------------------------------------------------------- board (rtl/board)
 // Baud switch baud_sel_i[1:0]: 0 = kBaudSlow, 1 = kBaudFast, 2 = kBaudBringUp, 3 = kBaudMax.
-// LEDs hold each event for 2^kLedHoldBits clocks (84 ms at 50 MHz), so a 79 us solve is visible.
+// LEDs hold each event for 2^kLedHoldBits clocks (84 ms at 50 MHz), so one solve
+// (hls::solve_cycles() clocks, well under a millisecond) is visible.
 inline constexpr int kLedHoldBits = 22;
 
 }  // namespace tva::hls::link
