@@ -36,29 +36,7 @@ double torque_rate_integral(const std::vector<Wheels>& tc, const Wheels& tc0, do
 double beta_stability_bound(double mu) { return std::atan(0.02 * mu * kGravity); }
 
 double peak_slip(const VehicleParams& vp, double mu, int wheel) {
-  const TyreParams t = make_tyre(vp, is_front(wheel));
-  const double fz = vp.static_load(wheel);
-  // Grid, then golden-section refinement on the bracket around the best grid point.
-  double best = 0.0, fbest = -1.0;
-  for (int k = 1; k <= 1000; ++k) {
-    const double x = 1e-3 * k;
-    const double f = tyre_fx0(t, mu, fz, x);
-    if (f > fbest) {
-      fbest = f;
-      best = x;
-    }
-  }
-  double a = std::max(0.0, best - 1e-3), b = best + 1e-3;
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  for (int k = 0; k < 60; ++k) {
-    const double c = b - g * (b - a), d = a + g * (b - a);
-    if (tyre_fx0(t, mu, fz, c) > tyre_fx0(t, mu, fz, d)) {
-      b = d;
-    } else {
-      a = c;
-    }
-  }
-  return 0.5 * (a + b);
+  return tyre_peak_slip(make_tyre(vp, is_front(wheel)), mu, vp.static_load(wheel));
 }
 
 bool slip_penalty_active(const TraceRow& r, const Wheels& t_prev, double mu,

@@ -145,7 +145,7 @@ Json link_section(const std::vector<link::LinkStats>& fast, const Json& fast_run
   f.seed = 7;
   link::LineFaults fb = f;
   fb.seed = 8;
-  Scenario ber_sc = scenario_by_name("dlc_mu0.3_60kmh_traction");
+  Scenario ber_sc = scenario_by_name(kTractionScenario);
   if (quick) ber_sc.duration = 1.5;
   auto ber = make_link_allocator(hl::kBaudFast, f, fb);
   const RunResult r = run_with(ber_sc, *ber, ControlParams{}, false,

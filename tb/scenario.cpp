@@ -62,13 +62,13 @@ std::vector<Scenario> standard_scenarios() {
   //    (24) then leaves every allocator a spinning wheel; it shows the paper's no-control case.
   constexpr double kLaneChangeLateralShare = 0.905;  // max |ay| / (mu g), measured as above
   Scenario tr = lo;
-  tr.name = "dlc_mu0.3_60kmh_traction";
+  tr.name = kTractionScenario;
   tr.pedal.position = grip_pedal(
       tr.mu, std::sqrt(1.0 - kLaneChangeLateralShare * kLaneChangeLateralShare));
   tr.pedal.from_x = 60.0;
   tr.pedal.to_x = tr.slope_start_x;
   Scenario gr = tr;
-  gr.name = "dlc_mu0.3_60kmh_grip";
+  gr.name = kGripScenario;
   gr.pedal.position = grip_pedal(gr.mu, 1.0);
 
   // Section 5.2.1, Fig. 3: on mu = 0.8 "the vehicle begin climbing at 10 s, the vehicle velocity

@@ -37,6 +37,9 @@ struct Scenario {
 //   "dlc_mu0.3_60kmh_grip"      mu 0.3, 60 km/h, the pedal at the road's whole grip
 //   "dlc_mu0.8_80kmh_climb"     mu 0.8, 80 km/h, 17 % grade climbed on the pedal near saturation
 std::vector<Scenario> standard_scenarios();
+// Names of the critical-condition scenarios, for the programs that single them out.
+inline constexpr const char* kTractionScenario = "dlc_mu0.3_60kmh_traction";
+inline constexpr const char* kGripScenario = "dlc_mu0.3_60kmh_grip";
 // The pedal position whose demand p x 4 Te_max equals the traction the road can give the whole
 // car on the flat, mu M g Re, times `share` (clamped to [0, 1]).
 double grip_pedal(double mu, double share, const VehicleParams& vp = {});

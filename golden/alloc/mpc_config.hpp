@@ -51,22 +51,26 @@ struct MpcConfig {
 };
 
 // Tuned with tb/bench/tva_alloc_quality on the realistic instances of golden/alloc/quality.hpp
-// (tuning set: 2000 requests, seed 1; figures below: held-out set of 5000 requests, seed 7).
-// Gap = 100 (J_pso - J*) / J*; "ctrl" = relative to J* minus the unavoidable common-mode energy.
+// (tuning set: 2000 requests, seed 1; figures below: held-out set of 5000 requests, seed 7, with
+// the secant stiffness: `tva_alloc_quality --count 5000 --seed 7 --particles P --iterations I
+// --inertia W --vmax-frac V --c1 C1 --c2 C2`). Gap = 100 (J_pso - J*) / J*; "ctrl" = relative to
+// J* minus the unavoidable common-mode energy.
 //   P x I    w     vmax  c1/c2          median    p99     max    | ctrl p99
-//   16 x 64  0.7298 0.25 1.496/1.496    0.018 %   1.52 %  10.6 % | 2.12 %   (first setting)
-//   32 x 32  0.7298 0.25 1.496/1.496    0.240 %   5.76 %  27.5 % | 8.25 %
-//   16 x 64  0.60   0.05 1.2/1.8        0.0003 %  0.26 %  2.1 %  | 0.32 %   <- chosen
-//   20 x 50  0.60   0.05 1.2/1.8        0.0016 %  0.42 %  3.6 %  | 0.53 %
-//   24 x 40  0.55   0.05 1.2/1.8        0.0027 %  0.56 %  4.4 %  | 0.70 %
-//   32 x 32  0.55   0.05 1.2/1.8        0.0083 %  0.56 %  3.0 %  | 0.75 %
+//   16 x 64  0.7298 0.25 1.496/1.496    0.011 %   3.82 %  36.7 % | 7.40 %   (first setting)
+//   32 x 32  0.7298 0.25 1.496/1.496    0.120 %   7.64 %  35.5 % | 23.1 %
+//   16 x 64  0.60   0.05 1.2/1.8        0.0002 %  1.31 %  9.7 %  | 2.27 %   <- chosen
+//   20 x 50  0.60   0.05 1.2/1.8        0.0011 %  1.57 %  6.9 %  | 2.42 %
+//   24 x 40  0.55   0.05 1.2/1.8        0.0018 %  1.96 %  9.4 %  | 3.40 %
+//   32 x 32  0.55   0.05 1.2/1.8        0.0058 %  2.19 %  7.8 %  | 3.84 %
+// (The generated requests put some wheels past their friction limit, where the secant makes the
+// slip penalty steep; the zero-slip stiffness gave the chosen setting p99 0.26 %.)
 // (8 x 128 reached a p99 of 0.7-0.9 % but single gaps of 27-30 %.) Low inertia and a tight
 // velocity clamp suit this convex cost with good warm starts; c2 > c1 pulls harder to the
 // global best. CHOSEN 16 x 64 for the closed loop: a solve's small cost gap hides torque noise
 // in the directions where the cost is flat (front/rear split, diagonal: only r0 and s0 act
 // there), and the torque-rate index J3e of eq. (28) integrates that noise squared over 1,500
 // steps. Measured on dlc_mu0.3_60kmh (J3e, mpc_exact = 7.455e5, sca = 7.586e5): 32 x 32 gives
-// 8.32e5 (+12 % over the exact optimum), 16 x 64 gives 7.48e5 (+0.3 %), 32 x 64 7.456e5.
+// 8.95e5 (+20 % over the exact optimum), 16 x 64 gives 7.514e5 (+0.8 %), 32 x 64 7.460e5.
 // Iterations buy precision, particles breadth; the warm start supplies the breadth here.
 // Hardware budget: the synchronous swarm waits at the end of every iteration for its last
 // particle to leave the pipelined cost evaluator, so a solve takes (I + 1) (P + L) cycles for

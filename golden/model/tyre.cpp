@@ -1,6 +1,7 @@
 // Magic Formula tyre of tyre.hpp and the per-axle scaling make_tyre() of vehicle_params.hpp.
 #include "model/tyre.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,6 +72,30 @@ TyreParams make_tyre(const VehicleParams& v, bool front) {
   }
   p.pky1 = c / shape;
   return p;
+}
+
+double tyre_peak_slip(const TyreParams& t, double mu, double fz) {
+  // Grid, then golden-section refinement on the bracket around the best grid point.
+  double best = 0.0, fbest = -1.0;
+  for (int k = 1; k <= 1000; ++k) {
+    const double x = 1e-3 * k;
+    const double f = tyre_fx0(t, mu, fz, x);
+    if (f > fbest) {
+      fbest = f;
+      best = x;
+    }
+  }
+  double a = std::max(0.0, best - 1e-3), b = best + 1e-3;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int k = 0; k < 60; ++k) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (tyre_fx0(t, mu, fz, c) > tyre_fx0(t, mu, fz, d)) {
+      b = d;
+    } else {
+      a = c;
+    }
+  }
+  return 0.5 * (a + b);
 }
 
 }  // namespace tva

@@ -25,6 +25,10 @@ double tyre_ky(const TyreParams& p, double fz);
 double tyre_fx0(const TyreParams& p, double mu, double fz, double kappa);
 double tyre_fy0(const TyreParams& p, double mu, double fz, double alpha);  // already signed -D sin
 
+// Slip of the pure-slip longitudinal force peak, argmax over kappa in (0, 1] of tyre_fx0: the
+// edge of the tyre's stable range (past it more slip gives less force).
+double tyre_peak_slip(const TyreParams& p, double mu, double fz);
+
 // Combined-slip weighting functions (1 at zero slip, in (0, 1] otherwise within the book's range).
 double tyre_gx_alpha(const TyreParams& p, double kappa, double alpha);
 double tyre_gy_kappa(const TyreParams& p, double kappa, double alpha);

@@ -11,19 +11,17 @@
 namespace tva::hls {
 
 // Quantises an (already validated) request into the fixed-point payload: every field rounded to
-// nearest and saturated to its type (config.hpp lists the types and ranges). The slip is first
-// saturated to +-kRequestKappaSat (allocator.hpp), the range of the serial protocol's slip field,
-// then its top value to the largest pattern that field holds (kappa_sat_raw), so a spinning
-// wheel reaches the C simulation, the RTL top and the board over the wire as the same pattern.
+// nearest and saturated to its type (config.hpp lists the types and ranges). The slip is then
+// saturated to the serial protocol's slip field, [-kRequestKappaSat, kRequestKappaSat - 1 LSB]
+// (kappa_sat_raw), so a spinning wheel reaches the C simulation, the RTL top and the board over
+// the wire as the same pattern.
 template <class Cfg>
 FxRequestT<Cfg> quantise_request(const AllocRequest& r) {
   FxRequestT<Cfg> q;
   const auto hi = from_raw<typename Cfg::KappaT>(Cfg::kappa_sat_raw);
   const auto lo = from_raw<typename Cfg::KappaT>(-Cfg::kappa_sat_raw - 1);
   for (int i = 0; i < kWheels; ++i) {
-    const double k = r.kappa[i] > kRequestKappaSat ? kRequestKappaSat
-                     : (r.kappa[i] < -kRequestKappaSat ? -kRequestKappaSat : r.kappa[i]);
-    const typename Cfg::KappaT kq(k);
+    const typename Cfg::KappaT kq(r.kappa[i]);
     q.kappa[i] = kq > hi ? hi : (kq < lo ? lo : kq);
     q.fz[i] = typename Cfg::FzT(r.fz[i]);
     q.t_prev[i] = typename Cfg::TorqueT(r.t_prev[i]);

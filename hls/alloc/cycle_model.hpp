@@ -101,7 +101,8 @@ inline constexpr int kRecipLatency = 7;
 inline constexpr int kExpLatency = 6;
 inline constexpr int kFinalCycles = 2;
 // DECISION: the set-up runs on one product engine, one product per clock, instead of a pipeline
-// with a multiplier per product (93.5 18x18 multipliers, 11,668 LUT6 in 37 cycles): the
+// with a multiplier per product (93.5 18x18 multipliers, 11,668 LUT6 in 37 cycles, measured
+// before the secant stiffness's seven steps, which would add to it): the
 // resource budget of target.hpp (core <= 20,000 LUT6, <= 64 multipliers) leaves the set-up 12
 // multipliers and 4,000 LUT6, and it runs once per solve, so it may take more clocks (237).
 // The steps are listed here (the RTL's step tables check their counts against these): the

@@ -34,8 +34,7 @@ void write_text(const fs::path& f, const std::string& s) {
 
 // The scenario whose requests make "allocator_quality_critical" and whose results are held
 // against the paper's claims (tb/scenario.cpp).
-constexpr const char* kCriticalScenario = "dlc_mu0.3_60kmh_traction";
-constexpr const char* kGripScenario = "dlc_mu0.3_60kmh_grip";
+constexpr const char* kCriticalScenario = tva::kTractionScenario;
 
 // The critical driving condition against the paper's Section 5.2.2 (Fig. 5a): without control
 // the slip goes beyond 0.3, with MPC allocation it stays within 0.02. Per critical scenario and
@@ -49,7 +48,7 @@ tva::Json critical_condition_json(const tva::Json& report) {
   c["paper"] = paper;
   const Json* scs = report.find("scenarios");
   Json runs = Json::object();
-  for (const char* name : {kCriticalScenario, kGripScenario}) {
+  for (const char* name : {kCriticalScenario, tva::kGripScenario}) {
     const Json* sc = scs ? scs->find(name) : nullptr;
     const Json* al = sc ? sc->find("allocators") : nullptr;
     if (!al || !al->members()) continue;

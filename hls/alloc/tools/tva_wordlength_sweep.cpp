@@ -44,7 +44,7 @@ constexpr double kMargin = hls::kWordLengthMargin;
 // penalty acting on measured spinning slips, the secant branch of the stiffness) recorded in
 // closed loop with mpc_golden, the first kDefaultPerScenario requests of each (4,500 in all).
 constexpr const char* kDefaultScenarios[] = {"dlc_mu0.8_80kmh", "dlc_mu0.3_60kmh",
-                                             "dlc_mu0.3_60kmh_traction"};
+                                             kTractionScenario};
 constexpr std::size_t kDefaultPerScenario = 1500;
 // and kDefaultSlipLimited requests at the friction limit (slip_limited_requests).
 constexpr std::size_t kDefaultSlipLimited = 1000;
