@@ -53,39 +53,50 @@ struct MpcConfig {
 // Tuned with tb/bench/tva_alloc_quality on the realistic instances of golden/alloc/quality.hpp
 // (tuning set: 2000 requests, seed 1; figures below: held-out set of 5000 requests, seed 7, with
 // the secant stiffness: `tva_alloc_quality --count 5000 --seed 7 --particles P --iterations I
-// --inertia W --vmax-frac V --c1 C1 --c2 C2`). Gap = 100 (J_pso - J*) / J*; "ctrl" = relative to
-// J* minus the unavoidable common-mode energy.
-//   P x I    w     vmax  c1/c2          median    p99     max    | ctrl p99
-//   16 x 64  0.7298 0.25 1.496/1.496    0.011 %   3.82 %  36.7 % | 7.40 %   (first setting)
-//   32 x 32  0.7298 0.25 1.496/1.496    0.120 %   7.64 %  35.5 % | 23.1 %
-//   16 x 64  0.60   0.05 1.2/1.8        0.0002 %  1.31 %  9.7 %  | 2.27 %   <- chosen
-//   20 x 50  0.60   0.05 1.2/1.8        0.0011 %  1.57 %  6.9 %  | 2.42 %
-//   24 x 40  0.55   0.05 1.2/1.8        0.0018 %  1.96 %  9.4 %  | 3.40 %
-//   32 x 32  0.55   0.05 1.2/1.8        0.0058 %  2.19 %  7.8 %  | 3.84 %
-// (The generated requests put some wheels past their friction limit, where the secant makes the
-// slip penalty steep; the zero-slip stiffness gave the chosen setting p99 0.26 %.)
-// (8 x 128 reached a p99 of 0.7-0.9 % but single gaps of 27-30 %.) Low inertia and a tight
-// velocity clamp suit this convex cost with good warm starts; c2 > c1 pulls harder to the
-// global best. CHOSEN 16 x 64 for the closed loop: a solve's small cost gap hides torque noise
-// in the directions where the cost is flat (front/rear split, diagonal: only r0 and s0 act
-// there), and the torque-rate index J3e of eq. (28) integrates that noise squared over 1,500
-// steps. Measured on dlc_mu0.3_60kmh (J3e, mpc_exact = 7.455e5, sca = 7.586e5): 32 x 32 gives
-// 8.95e5 (+20 % over the exact optimum), 16 x 64 gives 7.514e5 (+0.8 %), 32 x 64 7.460e5.
-// Iterations buy precision, particles breadth; the warm start supplies the breadth here.
+// --inertia W --vmax-frac V --c1 C1 --c2 C2 --pattern N --pattern-step S`). Gap = 100 (J_pso -
+// J*) / J*; "ctrl" = relative to J* minus the unavoidable common-mode energy.
+//   P x I    w     vmax  c1/c2          N  step   median    p99     max    | ctrl p99
+//   16 x 64  0.7298 0.25 1.496/1.496    0  -      0.011 %   3.82 %  36.7 % | 7.40 %
+//   32 x 32  0.7298 0.25 1.496/1.496    0  -      0.120 %   7.64 %  35.5 % | 23.1 %
+//   16 x 64  0.60   0.05 1.2/1.8        0  -      0.0002 %  1.31 %  9.7 %  | 2.27 %
+//   20 x 50  0.60   0.05 1.2/1.8        0  -      0.0011 %  1.57 %  6.9 %  | 2.42 %
+//   32 x 32  0.55   0.05 1.2/1.8        0  -      0.0058 %  2.19 %  7.8 %  | 3.84 %
+//   16 x 40  0.60   0.05 1.2/1.8        24 32 Nm  0.0002 %  0.48 %  5.2 %  | 0.52 %
+//   16 x 40  0.60   0.05 1.2/1.8        24 64 Nm  0.0005 %  0.044 % 1.16 % | 0.11 %
+//   16 x 34  0.60   0.05 1.2/1.8        30 48 Nm  0.0000 %  0.30 %  4.4 %  | 0.36 %  <- chosen
+//   (N = pattern iterations, 3 per step size; every row has 1,040 evaluations except the
+//   32 x 32 ones.)
+// Low inertia and a tight velocity clamp suit this convex cost with good warm starts; c2 > c1
+// pulls harder to the global best.
+// CHOSEN 16 x 34 + 30 pattern iterations from 48 Nm: the same 1,040 evaluations as 16 x 64,
+// hence the same cycles. The swarm finds the basin; the pattern search (pso.hpp SPECIFICATION)
+// then walks along the single-pair torque transfers, the directions in which the swarm's noise
+// hides: where the slip penalty acts its dead zone makes the cost's valley narrow along one
+// wheel's torque and flat along the others, and the torque-rate index J3e of eq. (28)
+// integrates any noise left in the plan squared over 1,500 steps. Measured J3e over mpc_exact
+// (dlc_mu0.3_60kmh_traction / dlc_mu0.3_60kmh / dlc_mu0.8_80kmh): 16 x 64 without the pattern
+// search +1,710 % / +0.8 % / +1.6 %; 16 x 40 + 24 from 32 Nm +7.5 % / +1.1 % / +1.2 %, from
+// 48 Nm +3.6 % / +2.0 % / +2.1 %; 16 x 34 + 30 from 48 Nm +2.3 % / +0.4 % / +0.5 % (chosen;
+// the report's quality sections give the current figures). On the 1,500 requests of
+// mpc_golden's traction run the chosen setting's gap is p99 0.0006 % (16 x 64: 0.17 %). The
+// step halves 9 times, from 48 Nm to 0.094 Nm, every size exactly on the fixed-point
+// coordinate grid (hls/alloc/config.hpp asserts it).
 // Hardware budget: the synchronous swarm waits at the end of every iteration for its last
-// particle to leave the pipelined cost evaluator, so a solve takes (I + 1) (P + L) cycles for
-// a pipeline latency of L: 16 x 64 fits 2000 cycles for L <= 14. (A schedule that lets each
-// particle re-enter the evaluator as soon as it leaves, with the global best of the iteration
-// before, needs (I + 1) P + L cycles for L <= P; the fixed-point design may choose it.)
+// particle to leave the pipelined cost evaluator, so a solve takes (I + N + 1) (P T + L) cycles
+// for an initiation interval T and a pipeline latency L (hls/alloc/cycle_model.hpp).
 // P is a power of two (addressing, reductions).
 struct PsoConfig {
   int particles = 16;
-  int iterations = 64;          // moves after the initial swarm: 16 x 65 = 1040 evaluations
+  int iterations = 34;          // swarm moves after the initial swarm
   double inertia = 0.60;        // w
   double c1 = 1.2;              // cognitive acceleration
   double c2 = 1.8;              // social acceleration
   double vmax_frac = 0.05;      // velocity clamp as a fraction of each dimension's range (4 Te_max)
   std::uint64_t seed = 0x5eed2015;
+  // Pattern search after the swarm (pso.hpp SPECIFICATION): 16 x (34 + 30 + 1) = 1040 evaluations.
+  int pattern_iterations = 30;       // N
+  double pattern_step = 48.0;        // first step delta_0 [Nm]
+  int pattern_level_iterations = 3;  // K: iterations per step size, then the step halves
 };
 
 // Reference solver (golden/alloc/exact.hpp): NLopt SLSQP with restarts.

@@ -45,6 +45,12 @@ Pso::Pso(const VehicleParams& p, const PsoConfig& c) : p_(p), c_(c), sca_(p) {
     throw std::invalid_argument("PsoConfig.iterations = " + std::to_string(c.iterations) +
                                 " must be >= 0");
   }
+  if (c.pattern_iterations < 0 || c.pattern_level_iterations < 1 || !(c.pattern_step > 0.0) ||
+      !std::isfinite(c.pattern_step)) {
+    throw std::invalid_argument(
+        "PsoConfig: pattern_iterations must be >= 0, pattern_level_iterations >= 1 and "
+        "pattern_step positive and finite");
+  }
   if (!std::isfinite(c.inertia) || !std::isfinite(c.c1) || !std::isfinite(c.c2) ||
       !(c.vmax_frac > 0.0) || !std::isfinite(c.vmax_frac)) {
     throw std::invalid_argument(
@@ -107,6 +113,19 @@ PsoResult Pso::solve(const MpcModel& m, const std::optional<Plan>& previous,
   PsoPosition gx = sw[g].xb;
   Plan gu = sw[g].ub;
   if (trace) trace(0, fg, gx, gu);
+  // After an iteration's evaluations: personal bests, then the global best.
+  auto update_bests = [&] {
+    for (auto& q : sw) {
+      if (q.f < q.fb) {
+        q.fb = q.f;
+        q.xb = q.x;
+        q.ub = q.u;
+      }
+    }
+    update_gbest();
+    gx = sw[g].xb;
+    gu = sw[g].ub;
+  };
 
   for (int it = 1; it <= c_.iterations; ++it) {
     for (auto& q : sw) {
@@ -123,17 +142,31 @@ PsoResult Pso::solve(const MpcModel& m, const std::optional<Plan>& previous,
       q.f = m.cost(q.u);
       ++evals;
     }
-    for (auto& q : sw) {
-      if (q.f < q.fb) {
-        q.fb = q.f;
-        q.xb = q.x;
-        q.ub = q.u;
-      }
-    }
-    update_gbest();
-    gx = sw[g].xb;
-    gu = sw[g].ub;
+    update_bests();
     if (trace) trace(it, fg, gx, gu);
+  }
+
+  // Pattern search around the global best.
+  int cand = 0;
+  for (int n = 0; n < c_.pattern_iterations; ++n) {
+    const double delta = std::ldexp(c_.pattern_step, -(n / c_.pattern_level_iterations));
+    for (auto& q : sw) {
+      for (auto& lane : lanes_) (void)lane.next();
+      const int j = cand / kPatternMovesPerStep, k = cand % kPatternMovesPerStep;
+      cand = (cand + 1) % kPatternMoves;
+      q.x = gx;
+      q.v.fill(0.0);
+      for (int e = 0; e < 2; ++e) {
+        const int d = 3 * j + kPatternPairs[k / 4][e];
+        q.v[d] = kPatternSigns[k % 4][e] * delta;
+        q.x[d] = std::clamp(q.x[d] + q.v[d], lo, hi);
+      }
+      q.u = repair_position(q.x, tt, te);
+      q.f = m.cost(q.u);
+      ++evals;
+    }
+    update_bests();
+    if (trace) trace(c_.iterations + 1 + n, fg, gx, gu);
   }
   return {gu, gx, fg, evals};
 }

@@ -2,7 +2,8 @@
 // fixed-point HLS C++ and the RTL reproduce, iteration by iteration.
 //
 // ======================================= SPECIFICATION =======================================
-// Sizes. P = PsoConfig::particles, I = PsoConfig::iterations (both fixed per build), D = 9
+// Sizes. P = PsoConfig::particles, I = PsoConfig::iterations, N = PsoConfig::pattern_iterations,
+// K = PsoConfig::pattern_level_iterations (all fixed per build), D = 9
 // coordinates (kPsoDims): lanes d = 3j + {0, 1, 2} are (a, b, c) of horizon step j = 0..2 in the
 // Hadamard basis of torque_space.hpp. Te = VehicleParams::te_max. Every loop bound below is a
 // constant; nothing depends on the data except comparisons and clamps.
@@ -16,10 +17,11 @@
 // own coordinate, so only the order within a lane matters; every lane draws exactly one 32-bit
 // word w per (solve, iteration, particle), in the order
 //     for solve (in call order; the streams continue across solves until reset())
-//       for it = 0..I            (it = 0 is the initialisation)
+//       for it = 0..I+N          (it = 0 is the initialisation, I+1..I+N the pattern search)
 //         for p = 0..P-1
 //           for d = 0..8:  w = lane[d].next()
-// i.e. P (I + 1) words per lane per solve, whatever the data. From a word:
+// i.e. P (I + N + 1) words per lane per solve, whatever the data (the pattern search draws and
+// discards its words, so every iteration advances the lanes alike). From a word:
 //     u  = (w >> 16) / 65536            (initial position)
 //     r1 = (w >> 16) / 65536, r2 = (w & 0xffff) / 65536   (moves)
 //
@@ -52,8 +54,22 @@
 //   after the whole swarm: for p = 0..P-1: if f_p < fbest_p: pbest_p = X_p, fbest_p = f_p
 //   then for p = 0..P-1: if fbest_p < f_gbest: gbest = pbest_p (ties keep the earlier)
 //   trace(it, gbest).
-// Result: the repaired plan of gbest, its cost, and evaluations = P (I + 1) (one per particle
-// per iteration, the initial swarm included).
+// Pattern search, iterations it = I+1..I+N (n = it - I - 1 = 0..N-1), around the global best:
+//   step size delta = pattern_step 2^-floor(n / K) [Nm]
+//   a candidate counter c = 0..35 (0 at the start of every solve, +1 per particle, wrapping
+//   from 35 to 0, continuing across iterations) names a move of one horizon step:
+//     j = c / 12 (the step), k = c mod 12,
+//     (d1, d2) = kPatternPairs[k / 4], (s1, s2) = kPatternSigns[k % 4]
+//   for p = 0..P-1: every lane draws its word (unused); X_p = gbest; X_p[3j + d1] += s1 delta;
+//     X_p[3j + d2] += s2 delta; X_p = clamp(X_p, lo, hi); V_p[d] = the offset added to
+//     coordinate d (s delta or 0; no later move reads it); c = (c + 1) mod 36;
+//     repair X_p; f_p = J(T_p)
+//   then pbest and gbest exactly as after a swarm iteration; trace(it, gbest).
+//   Each of the 12 moves of a step is the transfer of delta between two wheels, the sum kept:
+//   (+a, +b) moves delta from RL to FR (torque_space.hpp). The best of the P candidates becomes
+//   the next base (a Jacobi step of a compass search over the 36 single-pair transfers).
+// Result: the repaired plan of gbest, its cost, and evaluations = P (I + N + 1) (one per
+// particle per iteration, the initial swarm included).
 // ==============================================================================================
 #pragma once
 
@@ -65,11 +81,14 @@
 #include "alloc/mpc_config.hpp"
 #include "alloc/mpc_model.hpp"
 #include "alloc/rng.hpp"
+#include "alloc/torque_space.hpp"
 
 namespace tva {
 
 inline constexpr int kPsoDims = 3 * kHorizon;
 inline constexpr int kPsoWarmParticles = 3;
+// The pattern search's moves: kPatternPairs, kPatternSigns of torque_space.hpp.
+inline constexpr int kPatternMoves = kPatternMovesPerStep * kHorizon;
 using PsoPosition = std::array<double, kPsoDims>;
 
 Plan position_to_plan(const PsoPosition& x, double tt_c);
@@ -81,15 +100,16 @@ struct PsoResult {
   Plan plan{};           // best plan found (feasible)
   PsoPosition x{};       // its coordinates
   double cost = 0.0;
-  int evaluations = 0;   // P (I + 1)
+  int evaluations = 0;   // P (I + N + 1)
 };
 
-// Called after every iteration it = 0..I with the global best of that iteration.
+// Called after every iteration it = 0..I+N with the global best of that iteration.
 using PsoTrace = std::function<void(int it, double cost, const PsoPosition& x, const Plan& plan)>;
 
 class Pso {
  public:
-  // Throws std::invalid_argument for particles < 1, iterations < 0 or non-finite coefficients.
+  // Throws std::invalid_argument for particles < 1, iterations < 0, pattern_iterations < 0,
+  // pattern_level_iterations < 1, a pattern step not positive, or non-finite coefficients.
   Pso(const VehicleParams& p, const PsoConfig& c);
   // Reseeds the nine lanes from PsoConfig::seed.
   void reseed();

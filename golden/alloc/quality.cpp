@@ -39,6 +39,7 @@ QualityReport evaluate_quality(const std::vector<AllocRequest>& requests, const 
   q.instances = requests.size();
   q.particles = pc.particles;
   q.iterations = pc.iterations;
+  q.pattern_iterations = pc.pattern_iterations;
   std::vector<double> gaps, ctrl;
   for (std::size_t k = 0; k < requests.size(); ++k) {
     const MpcModel m(requests[k], p, mc);
@@ -72,6 +73,7 @@ std::vector<QualityField> quality_fields(const QualityReport& q) {
       {"instances", static_cast<double>(q.instances), true},
       {"particles", static_cast<double>(q.particles), true},
       {"iterations", static_cast<double>(q.iterations), true},
+      {"pattern_iterations", static_cast<double>(q.pattern_iterations), true},
       {"evaluations_per_solve", static_cast<double>(q.evaluations_per_solve), true},
       {"pso_gap_median_pct", q.gap_median_pct, false},
       {"pso_gap_p99_pct", q.gap_p99_pct, false},

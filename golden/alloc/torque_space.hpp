@@ -37,6 +37,14 @@ namespace tva {
 
 inline constexpr int kRepairPasses = 3;
 
+// Single-pair transfers (the pattern search of pso.hpp): +-delta on two of the three
+// coordinates (a, b, c) of a step moves delta from one wheel to another and keeps the sum; the
+// 12 moves kPatternPairs[k / 4] with kPatternSigns[k % 4], k = 0..11, are the 6 wheel pairs in
+// both directions. E.g. (+a, +b): T_FR + delta, T_RL - delta; (+a, +c): T_FR + delta, T_FL - delta.
+inline constexpr int kPatternMovesPerStep = 12;
+inline constexpr int kPatternPairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+inline constexpr int kPatternSigns[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+
 // (a, b, c) of one step.
 using StepCoords = std::array<double, 3>;
 

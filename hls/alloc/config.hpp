@@ -125,7 +125,14 @@ struct FxConfigT {
   static constexpr int horizon = kHorizon;
   static constexpr int dims = 3 * kHorizon;                     // PSO coordinates (Hadamard)
   static constexpr int particles = kPso.particles;              // P
-  static constexpr int iterations = kPso.iterations;            // I (moves after the initial swarm)
+  static constexpr int move_iterations = kPso.iterations;       // I (swarm moves)
+  static constexpr int pattern_iterations = kPso.pattern_iterations;  // N (pattern search)
+  static constexpr int pattern_level_iterations = kPso.pattern_level_iterations;  // K
+  static constexpr int iterations = move_iterations + pattern_iterations;  // after the initial swarm
+  static constexpr int pattern_moves = kPatternMovesPerStep * kHorizon;  // 36 candidates, pso.hpp
+  // Step sizes delta_0 2^-l of the pattern search, l = 0 .. pattern_levels - 1.
+  static constexpr int pattern_levels =
+      pattern_iterations == 0 ? 1 : (pattern_iterations + pattern_level_iterations - 1) / pattern_level_iterations;
   static constexpr int repair_passes = kRepairPasses;
   static constexpr int warm_particles = 3;                      // pso.hpp kPsoWarmParticles
   static_assert(particles >= warm_particles, "the warm starts need 3 particles");
@@ -181,6 +188,18 @@ struct FxConfigT {
   static constexpr long long pos_range_int = static_cast<long long>(4.0 * kVp.te_max);  // R [Nm]
   static_assert(static_cast<double>(pos_range_int) == 4.0 * kVp.te_max, "R must be an integer");
   static constexpr long long vmax_raw = cfg::raw_of<VelT>(kPso.vmax_frac * 4.0 * kVp.te_max);
+  // The pattern search's first step as a VelT (its offsets enter the evaluator in place of a
+  // velocity); each level halves it by a right shift. DECISION: every step size must be exact,
+  // on VelT's grid and on PosT's coarser one, so that gbest + delta is the golden point's
+  // quantisation and the shift loses nothing: delta_0 raw is a multiple of 2^(levels - 1) times
+  // the ratio of the two LSBs (48 Nm: 49,152 raw, 0.375 Nm at the last level = 48 PosT LSBs).
+  static constexpr long long pattern_step_raw = cfg::raw_of<VelT>(kPso.pattern_step);
+  static_assert(static_cast<double>(pattern_step_raw) == kPso.pattern_step * cfg::pow2(VelT::width - VelT::i_width),
+                "the pattern step is exact in VelT");
+  static_assert(pattern_step_raw <= cfg::pow2(VelT::width - 1) - 1, "the pattern step fits VelT");
+  static_assert(pattern_step_raw % (1LL << (pattern_levels - 1 + (VelT::width - VelT::i_width) -
+                                            (PosT::width - PosT::i_width))) == 0,
+                "every pattern step size is exact on the position grid");
   static constexpr long long te_max_raw = cfg::raw_of<TorqueT>(kVp.te_max);
   static constexpr long long tt_max_raw = cfg::raw_of<TotalT>(4.0 * kVp.te_max);
   // 1/n of the repair for n = 1..4 free wheels, rounded DOWN (so r (1/n) never exceeds r / n).
@@ -357,7 +376,7 @@ struct FxConfigT {
   // alone); two clocks per step halves the evaluator's per-step multipliers. The second wheel
   // pair of the last step comes one clock after the first, and the cost's weight products and
   // terminal squares share units over a particle's last clocks, so L is 14: a solve takes
-  // setup_cycles() + (I + 1) (P T + L) + 2 cycles (cycle_model.hpp solve_cycles()).
+  // setup_cycles() + (I + N + 1) (P T + L) + 2 cycles (cycle_model.hpp solve_cycles()).
   static constexpr int eval_interval = 6;
 };
 

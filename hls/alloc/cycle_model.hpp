@@ -52,7 +52,8 @@
 //   => setup_cycles() = 1 + P + kWheels W = 1 + 8 + 4 x (45 + 4 x 3) = 237: wheel 3's MzX_H is
 //   written at edge 237, with done_o.
 // SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
-// Iteration 0 (initial swarm) and iterations 1..I each feed the P particles into the evaluator
+// Iteration 0 (initial swarm) and iterations 1..I+N (FxConfig::iterations: I swarm moves, then N
+// pattern-search iterations, golden/alloc/pso.hpp) each feed the P particles into the evaluator
 // pipeline, half a horizon step of a particle per clock, T = FxConfig::eval_interval = 2 kHorizon
 // clocks per particle (slots T p .. T p + T - 1; slice s = 2 j + h is half h of step j);
 // particle p's compare and pbest write (stage L of its last slice) is at slot T p + T + L - 2;
@@ -67,6 +68,7 @@
 //      (two move units; a and b one clock earlier, at h = 0; iteration 0: lo + R u, or the
 //      warm-start coordinates as given)
 //   2  V = w V + c1 r1 (pbest - X) + c2 r2 (gbest - X), clamp to +-vmax; X + V, clamp to the box
+//      (pattern search: V = the candidate's offsets, gbest + V, clamp to the box)
 //   3  coords -> torques of the step (FL FR RL rounded, RR by subtraction), box clamp
 //   4  repair pass 1 (residual, free wheels, r (1/n), move; repair unit A)
 //   5  repair pass 2 (unit A again: a step takes it on two consecutive clocks)

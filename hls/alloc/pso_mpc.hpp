@@ -481,6 +481,41 @@ void move_particle(const std::uint32_t w[Cfg::dims], const typename Cfg::PosT xb
   }
 }
 
+// The pattern search's candidate (golden pso.hpp SPECIFICATION): offsets off[d] of the move
+// `cand` (0 .. pattern_moves - 1) at step size level `level`, delta = delta_0 2^-level (exact,
+// config.hpp): +-delta on the two coordinates of the move, 0 elsewhere.
+template <class Cfg>
+void pattern_offsets(int cand, int level, typename Cfg::VelT off[Cfg::dims]) {
+  using VelT = typename Cfg::VelT;
+  const VelT delta = from_raw<VelT>(Cfg::pattern_step_raw >> level);
+  const int j = cand / kPatternMovesPerStep, k = cand % kPatternMovesPerStep;
+  [[maybe_unused]] PATTERN_DIMS:
+  for (int d = 0; d < Cfg::dims; ++d) {
+    TVA_HLS_PRAGMA(hls_unroll yes)
+    off[d] = 0;
+    for (int e = 0; e < 2; ++e) {
+      if (d == 3 * j + kPatternPairs[k / 4][e]) off[d] = kPatternSigns[k % 4][e] > 0 ? delta : VelT(-delta);
+    }
+  }
+}
+
+// A pattern-search position: x = clamp(xg + off) with the offsets as the velocity (v = off).
+// The evaluator's PATTERN mode: the move's position update with xg in place of x and off in
+// place of the clamped velocity.
+template <class Cfg>
+void offset_position(const typename Cfg::PosT xg[Cfg::dims], const typename Cfg::VelT off[Cfg::dims],
+                     typename Cfg::PosT x[Cfg::dims], typename Cfg::VelT v[Cfg::dims]) {
+  using PosT = typename Cfg::PosT;
+  const PosT lo = from_raw<PosT>(Cfg::pos_lo_raw), hi = from_raw<PosT>(Cfg::pos_hi_raw);
+  [[maybe_unused]] OFFSET_DIMS:
+  for (int d = 0; d < Cfg::dims; ++d) {
+    TVA_HLS_PRAGMA(hls_unroll yes)
+    v[d] = off[d];
+    const auto xn = xg[d] + off[d];
+    x[d] = xn > hi ? hi : (xn < lo ? lo : PosT(xn));
+  }
+}
+
 // Internal type of init_position() (named for the RTL package, rtl/gen/emit_swarm.cpp).
 struct InitTypes {
   using RangeT = ac_int<16, false>;  // R = 4 Te_max [Nm], an integer
@@ -593,9 +628,12 @@ class PsoMpcT {
     trace_g_[0] = g;
     trace_fg_[0] = fg;
 
-    // ---- iterations 1..I, synchronous gbest
+    // ---- iterations 1..I (swarm moves) and I+1..I+N (pattern search), synchronous gbest
+    int cand = 0;
     [[maybe_unused]] ITERATIONS:
     for (int it = 1; it <= Cfg::iterations; ++it) {
+      const bool pattern = it > Cfg::move_iterations;
+      const int level = pattern ? (it - Cfg::move_iterations - 1) / Cfg::pattern_level_iterations : 0;
       [[maybe_unused]] PARTICLES:
       for (int p = 0; p < P; ++p) {
         TVA_HLS_PRAGMA(hls_pipeline_init_interval 6)
@@ -605,7 +643,14 @@ class PsoMpcT {
           TVA_HLS_PRAGMA(hls_unroll yes)
           w[d] = lanes_[d].next();
         }
-        move_particle<Cfg>(w, xb_[p], xb_[g], x_[p], v_[p]);
+        if (pattern) {
+          VelT off[D];
+          pattern_offsets<Cfg>(cand, level, off);
+          cand = cand == Cfg::pattern_moves - 1 ? 0 : cand + 1;
+          offset_position<Cfg>(xb_[g], off, x_[p], v_[p]);
+        } else {
+          move_particle<Cfg>(w, xb_[p], xb_[g], x_[p], v_[p]);
+        }
         repair_position<Cfg>(tt, x_[p], u_[p]);
         f_[p] = cost<Cfg>(m, u_[p]);
       }

@@ -303,6 +303,10 @@ tva_cat_loop PARTICLES -PIPELINE_INIT_INTERVAL $tva_ii \
 tva_cat_loop MOVE_DRAW -UNROLL yes "tva_rng_bank, all lanes in one clock"
 # tva_pso_eval stages 1-2: one tva_eval_move per coordinate (c r, w v, differences | v', x').
 tva_cat_loop MOVE_DIMS -UNROLL yes "tva_eval_move x Dims, stages 1-2"
+# Pattern-search iterations (EvalModePattern): tva_swarm's candidate offsets (+-delta on two
+# coordinates), then the same tva_eval_move units with gbest + offset.
+tva_cat_loop PATTERN_DIMS -UNROLL yes "tva_swarm pattern offsets, all coordinates at once"
+tva_cat_loop OFFSET_DIMS -UNROLL yes "tva_eval_move x Dims, stages 1-2 (EvalModePattern)"
 # tva_pso_eval stages 3-7: the steps one after the other, two clocks each (one tva_eval_c2t,
 # stage 3; repair unit A for passes 1 and 2, unit B for pass 3, stages 4-6; tva_eval_t2c and the
 # wheel-pair register, stage 7); unrolled, Catapult shares the units at II eval_interval.

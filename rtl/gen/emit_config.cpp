@@ -15,7 +15,11 @@ void emit_config(SvEmitter& e) {
   e.int_param("Horizon", C::horizon);
   e.int_param("Dims", C::dims, "PSO coordinates (3 Hadamard coordinates per step)");
   e.int_param("Particles", C::particles);
-  e.int_param("Iterations", C::iterations, "moves after the initial swarm");
+  e.int_param("Iterations", C::iterations, "iterations after the initial swarm: moves, then pattern search");
+  e.int_param("MoveIterations", C::move_iterations, "I: swarm moves");
+  e.int_param("PatternIterations", C::pattern_iterations, "N: pattern-search iterations");
+  e.int_param("PatternLevelIterations", C::pattern_level_iterations, "K: iterations per step size");
+  e.int_param("PatternLevels", C::pattern_levels, "step sizes delta_0 2^-l");
   e.int_param("RepairPasses", C::repair_passes);
   e.int_param("WarmParticles", C::warm_particles);
   e.int_param("SlipFracBits", C::slip_frac_bits);
@@ -45,6 +49,7 @@ void emit_config(SvEmitter& e) {
   e.raw("PosHiRaw", C::PosT::width, C::pos_hi_raw, "+2 Te_max");
   e.int_param("PosRangeInt", C::pos_range_int, "R = 4 Te_max [Nm], an integer");
   e.raw("VmaxRaw", C::VelT::width, C::vmax_raw);
+  e.raw("PatternStepRaw", C::VelT::width, C::pattern_step_raw, "delta_0 of the pattern search");
   e.raw("TeMaxRaw", C::TorqueT::width, C::te_max_raw);
   e.raw("TtMaxRaw", C::TotalT::width, C::tt_max_raw, "4 Te_max");
   e.fixed_type<C::RecipNT>("RecipN", "1/n of the repair, rounded down");

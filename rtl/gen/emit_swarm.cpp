@@ -50,10 +50,26 @@ void emit_swarm(SvEmitter& e) {
   e.comment("evaluator (rtl/swarm/tva_pso_eval.sv)");
   e.int_param("EvalWordW", 8 * static_cast<long long>(sizeof(std::uint32_t)),
               "lane word per coordinate: r1 = high RandW bits, r2 = low RandW bits");
-  e.comment("evaluator input modes (in_mode_i): the particle moves, takes lo + R u, or its given x");
+  e.comment("evaluator input modes (in_mode_i): the particle moves, takes lo + R u, its given x,");
+  e.comment("or the global best plus the offsets given as its velocity");
   e.int_param("EvalModeMove", 0, "move_particle");
   e.int_param("EvalModeInitRandom", 1, "init_position");
   e.int_param("EvalModeInitGiven", 2, "warm start: x as given (coordinates), v = 0");
+  e.int_param("EvalModePattern", 3, "offset_position: x = clamp(xg + v), v as given");
+  e.comment("pattern search (golden/alloc/pso.hpp, torque_space.hpp): the move of candidate");
+  e.comment("(step j, pair k, sign s) puts (s1, s2) delta on coordinates 3 j + (d1, d2) of pair k");
+  e.int_param("PatternMovesPerStep", kPatternMovesPerStep);
+  e.int_param("PatternPairsN", 3, "coordinate pairs (d1, d2) per step");
+  e.int_param("PatternSignsN", 4, "sign pairs (s1, s2)");
+  {
+    long long pairs = 0, negs = 0;
+    for (int k = 0; k < 3; ++k)
+      for (int q = 0; q < 2; ++q) pairs |= static_cast<long long>(kPatternPairs[k][q]) << (2 * (2 * k + q));
+    for (int k = 0; k < 4; ++k)
+      for (int q = 0; q < 2; ++q) negs |= static_cast<long long>(kPatternSigns[k][q] < 0) << (2 * k + q);
+    e.raw("PatternPairs", 12, pairs, "d of pair k, end q at bits [2 (2 k + q) +: 2]");
+    e.raw("PatternNeg", 8, negs, "bit 2 k + q: sign q of sign pair k is -1");
+  }
   e.int_type<hls::InitTypes::RangeT>("Range", "init_position: R as an integer operand");
   e.fixed_type<std::remove_const_t<decltype(hls::detail::kHalf)>>(
       "Half", "the constant 1/2 of the Hadamard basis (raw 1): x 1/2 adds HalfF fraction bits");

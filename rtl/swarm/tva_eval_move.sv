@@ -1,10 +1,12 @@
-// tva_eval_move.sv - evaluator stages 1-2 for ONE coordinate: the PSO move (move_particle) or the
-// initial position (init_position) of hls/alloc/pso_mpc.hpp, bit for bit.
+// tva_eval_move.sv - evaluator stages 1-2 for ONE coordinate: the PSO move (move_particle), the
+// initial position (init_position) or the pattern-search position (offset_position) of
+// hls/alloc/pso_mpc.hpp, bit for bit.
 //
 //   stage 1  r1 = word[hi], r2 = word[lo] (RandT); c1r1 = AccelT(c1 r1), c2r2 = AccelT(c2 r2);
 //            w v; xb - x, xg - x; INIT_RANDOM: PosT(lo + R r1)
 //   stage 2  vn = w v + c1r1 (xb - x) + c2r2 (xg - x); v' = clamp(vn, +-vmax) as VelT;
 //            x' = clamp(x + v', [lo, hi]) as PosT.  INIT modes: v' = 0, x' = lo + R r1 or x.
+//            PATTERN: v' = v (the offset), x' = clamp(xg + v, [lo, hi]) (the same adder and clamp).
 // Inputs are sampled at edge k; x_o / v_o hold the result after edge k + 1 (latency 2). Datapath
 // registers only (no reset). Modes: tva_cfg_pkg::EvalMode* (move, random init, given position).
 //
@@ -68,7 +70,10 @@ module tva_eval_move (
   logic [RuW-1:0] ru;
   logic signed [IniW-1:0] ini_sum;
   logic [PosW-1:0] xini_d, xini_q, x1_q;
+  logic [VelW-1:0] v1_q;
   logic [1:0] mode_q;
+  logic pattern_in;
+  assign pattern_in = mode_i == 2'(tva_cfg_pkg::EvalModePattern);
 
   assign r1 = word_i[WordW-1 -: RandW];
   assign r2 = word_i[RandW-1:0];
@@ -101,13 +106,14 @@ module tva_eval_move (
     db_q   <= db_d;
     dg_q   <= dg_d;
     xini_q <= xini_d;
-    x1_q   <= x_i;
+    x1_q   <= pattern_in ? xg_i : x_i;  // the base of x' (PATTERN: the global best)
+    v1_q   <= v_i;
   end
 
   // ---------------------------------------------------------------- stage 2
   logic signed [PW-1:0] pb, pg;
   logic signed [VnW-1:0] vn, vmax_a, nvmax_a;
-  logic [VelW-1:0] vq, vc;
+  logic [VelW-1:0] vq, vc, vs;
   logic signed [XnW-1:0] xn, hi_a, lo_a;
   logic [PosW-1:0] xq, xc, x2_d;
   logic [VelW-1:0] v2_d;
@@ -136,7 +142,8 @@ module tva_eval_move (
     end
   end
 
-  assign xn = (XnW'($signed(x1_q)) <<< (XnF - PosF)) + (XnW'($signed(vc)) <<< (XnF - VelF));
+  assign vs = mode_q == 2'(tva_cfg_pkg::EvalModePattern) ? v1_q : vc;
+  assign xn = (XnW'($signed(x1_q)) <<< (XnF - PosF)) + (XnW'($signed(vs)) <<< (XnF - VelF));
   assign hi_a = XnW'($signed(tva_cfg_pkg::PosHiRaw)) <<< (XnF - PosF);
   assign lo_a = XnW'($signed(tva_cfg_pkg::PosLoRaw)) <<< (XnF - PosF);
   tva_fx_quant #(.InW(XnW), .InF(XnF), .InS(1'b1), .OutW(PosW), .OutF(PosF), .OutS(1'b1),
@@ -153,15 +160,15 @@ module tva_eval_move (
 
   always_comb begin
     unique case (mode_q)
-      2'(tva_cfg_pkg::EvalModeMove): begin
+      2'(tva_cfg_pkg::EvalModeMove), 2'(tva_cfg_pkg::EvalModePattern): begin
         x2_d = xc;
-        v2_d = vc;
+        v2_d = vs;
       end
       2'(tva_cfg_pkg::EvalModeInitRandom): begin
         x2_d = xini_q;
         v2_d = '0;
       end
-      default: begin  // EvalModeInitGiven (and the unused code): the given position, v = 0
+      default: begin  // EvalModeInitGiven: the given position, v = 0
         x2_d = x1_q;
         v2_d = '0;
       end

@@ -15,8 +15,10 @@
 // evaluator's clocks per particle, half a horizon step each):
 //   slots T p .. T p + T - 1
 //                      particle p enters the evaluator, slice j at slot T p + j (it = 0: random
-//                      or warm-start position; it > 0: MOVE from x, v, xb read one edge earlier
-//                      and the gbest position of iteration it - 1); the lanes advance after the
+//                      or warm-start position; 0 < it <= MoveIterations: MOVE from x, v, xb read
+//                      one edge earlier and the gbest position of iteration it - 1; later
+//                      iterations: PATTERN, the gbest position of iteration it - 1 plus the
+//                      offsets of the pattern candidate, see below); the lanes advance after the
 //                      last slice; x, v, xb of particle p + 1 are read at it.
 //   slot T p + T + L - 3   fb[p] is read (registered) for the compare.
 //   slot T p + T + L - 2   the evaluator's output of particle p (its last slice, latency L - 1)
@@ -30,6 +32,13 @@
 //                      read.
 //   then one edge: tc_o <= step 0 of ub[gbest], done_o, has_prev <= 1. FinalCycles = 2 counts
 //   the start edge and this output edge.
+//
+// Pattern search (iterations MoveIterations + 1 .. Iterations; golden/alloc/pso.hpp): the
+// candidate counter (step j, pair k, sign s), 0 at the start, advances with every particle of
+// these iterations (s fastest, wrapping 3 -> 0 into k, 2 -> 0 into j, 2 -> 0); the offsets are
+// +-delta on coordinates 3 j + PatternPairs[k], the signs PatternNeg[s], 0 elsewhere, with
+// delta = PatternStepRaw >> l; the level l starts at 0 and rises by one after every
+// PatternLevelIterations pattern iterations.
 //
 // Memories (tva_ram_1w1r: one write port, one registered read port, no reset; all five map to
 // block RAM): x, v, xb (Particles x Dims coordinates), ub (Particles x Horizon x Wheels torques),
@@ -85,6 +94,11 @@ module tva_swarm (
   localparam int SliceW = tva_cfg_pkg::EvalSliceW;
   localparam logic [SliceW-1:0] SliceLast = SliceW'(T - 1);
   localparam logic [ItW-1:0] ItLast = ItW'(tva_cfg_pkg::Iterations);
+  localparam logic [ItW-1:0] ItMoveLast = ItW'(tva_cfg_pkg::MoveIterations);
+  localparam int VelW = tva_cfg_pkg::VelW;
+  localparam int KW = tva_cfg_pkg::PatternLevelIterations > 1 ? $clog2(tva_cfg_pkg::PatternLevelIterations) : 1;
+  localparam int LvlW = tva_cfg_pkg::PatternLevels > 1 ? $clog2(tva_cfg_pkg::PatternLevels) : 1;
+  localparam logic [KW-1:0] KLast = KW'(tva_cfg_pkg::PatternLevelIterations - 1);
 
   // The schedule needs an iteration of T P + L slots and at least two particles (particle p is
   // read for the next iteration after its write in this one); three coordinates per step, two
@@ -97,6 +111,11 @@ module tva_swarm (
   localparam logic [1:0] ModeMove = 2'(tva_cfg_pkg::EvalModeMove);
   localparam logic [1:0] ModeInitRandom = 2'(tva_cfg_pkg::EvalModeInitRandom);
   localparam logic [1:0] ModeInitGiven = 2'(tva_cfg_pkg::EvalModeInitGiven);
+  localparam logic [1:0] ModePattern = 2'(tva_cfg_pkg::EvalModePattern);
+  if (tva_cfg_pkg::PatternMovesPerStep != tva_cfg_pkg::PatternPairsN * tva_cfg_pkg::PatternSignsN
+      || tva_cfg_pkg::PatternPairsN != 3 || tva_cfg_pkg::PatternSignsN != 4) begin : g_bad_pattern
+    $error("tva_swarm: the pattern candidate counter has 3 pairs x 4 signs per step");
+  end
 
   // Warm-start particles in the order of PsoMpcT::swarm(): 0 previous plan, 1 t_prev, 2 SCA.
   localparam logic [PIdxW-1:0] WarmPrev = PIdxW'(0);
@@ -184,9 +203,66 @@ module tva_swarm (
     end
   end
 
-  logic running, first_iter;
+  logic running, first_iter, pattern_iter;
   assign running = state_q == StRun;
   assign first_iter = it_q == '0;
+  assign pattern_iter = it_q > ItMoveLast;
+
+  // ---------------------------------------------------------------- pattern candidate
+  logic [1:0] pj_q, pk_q, ps_q;  // step j (0..2), pair k (0..2), sign pair s (0..3)
+  logic [KW-1:0] pkc_q;          // pattern iterations done at this level
+  logic [LvlW-1:0] lvl_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      pj_q <= '0;
+      pk_q <= '0;
+      ps_q <= '0;
+      pkc_q <= '0;
+      lvl_q <= '0;
+    end else if (state_q == StIdle && start_i) begin
+      pj_q <= '0;
+      pk_q <= '0;
+      ps_q <= '0;
+      pkc_q <= '0;
+      lvl_q <= '0;
+    end else if (running && pattern_iter) begin
+      if (slot_q < SlotFeedEnd && sl_q == SliceLast) begin
+        ps_q <= ps_q + 2'd1;
+        if (ps_q == 2'd3) begin
+          pk_q <= pk_q == 2'd2 ? 2'd0 : pk_q + 2'd1;
+          if (pk_q == 2'd2) pj_q <= pj_q == 2'(H - 1) ? 2'd0 : pj_q + 2'd1;
+        end
+      end
+      if (slot_q == SlotLast) begin
+        pkc_q <= pkc_q == KLast ? '0 : pkc_q + KW'(1);
+        if (pkc_q == KLast) lvl_q <= lvl_q + LvlW'(1);
+      end
+    end
+  end
+  if (H != 3) begin : g_bad_pattern_steps
+    $error("tva_swarm: the pattern step counter counts 3 horizon steps");
+  end
+
+  logic [VelW-1:0] pdelta, pndelta;
+  logic [tva_cfg_pkg::Dims*VelW-1:0] poff;  // the candidate's offsets, coordinate d at [VelW d +: VelW]
+  logic [1:0] pd1, pd2;
+  logic pneg1, pneg2;
+  logic [3:0] pc1, pc2;  // the two coordinates the candidate moves: 3 j + d1, 3 j + d2
+  always_comb begin
+    pdelta = tva_cfg_pkg::PatternStepRaw >> lvl_q;
+    pndelta = -pdelta;
+    pd1 = tva_cfg_pkg::PatternPairs[{pk_q, 2'd0} +: 2];
+    pd2 = tva_cfg_pkg::PatternPairs[{pk_q, 2'd2} +: 2];
+    pneg1 = tva_cfg_pkg::PatternNeg[{ps_q, 1'b0}];
+    pneg2 = tva_cfg_pkg::PatternNeg[{ps_q, 1'b1}];
+    pc1 = {pj_q, 1'b0} + {2'b0, pj_q} + {2'b0, pd1};
+    pc2 = {pj_q, 1'b0} + {2'b0, pj_q} + {2'b0, pd2};
+    for (int d = 0; d < tva_cfg_pkg::Dims; d++) begin
+      if (pc1 == 4'(d)) poff[d*VelW +: VelW] = pneg1 ? pndelta : pdelta;
+      else if (pc2 == 4'(d)) poff[d*VelW +: VelW] = pneg2 ? pndelta : pdelta;
+      else poff[d*VelW +: VelW] = '0;
+    end
+  end
 
   // ---------------------------------------------------------------- memories
   logic [PIdxW-1:0] pt_raddr;  // x, v, xb: the particle that enters at the next edge
@@ -280,8 +356,11 @@ module tva_swarm (
   logic [PosVecW-1:0] in_x;
   logic [PosVecW-1:0] gpos_cur_d, gpos_cur_q;  // gbest position of the previous iteration
 
-  assign in_mode = !first_iter ? ModeMove : (warm_given ? ModeInitGiven : ModeInitRandom);
+  assign in_mode = first_iter ? (warm_given ? ModeInitGiven : ModeInitRandom)
+                              : (pattern_iter ? ModePattern : ModeMove);
   assign in_x = first_iter ? warm_x : x_rdata;
+  logic [VelVecW-1:0] in_v;
+  assign in_v = pattern_iter ? poff : v_rdata;
   assign rand_next_o = in_valid && sl_q == SliceLast;  // one draw per particle, after its last slice
 
   tva_pso_eval u_eval (
@@ -303,7 +382,7 @@ module tva_swarm (
     .x_i(in_x),
     .xb_i(xb_rdata),
     .xg_i(gpos_cur_q),
-    .v_i(v_rdata),
+    .v_i(in_v),
     .words_i(rand_words_i),
     .next_valid_o(next_valid),
     .next_idx_o(next_idx),

@@ -18,17 +18,23 @@ inline void add_pso_options(Parser& p) {
   p.option("c1", "C", "PSO cognitive acceleration c1 of mpc_golden");
   p.option("c2", "C", "PSO social acceleration c2 of mpc_golden");
   p.option("vmax-frac", "F", "PSO velocity clamp of mpc_golden, fraction of the range 4 Te_max");
+  p.option("pattern", "N", "pattern-search iterations of mpc_golden after the swarm's");
+  p.option("pattern-step", "NM", "first pattern-search step of mpc_golden [Nm]");
+  p.option("pattern-level", "K", "pattern-search iterations per step size of mpc_golden");
 }
 
 inline PsoConfig pso_from(const Parser& p) {
   PsoConfig c{};
   if (auto v = p.integer("particles", 1, 4096)) c.particles = static_cast<int>(*v);
-  if (auto v = p.integer("iterations", 1, 100000)) c.iterations = static_cast<int>(*v);
+  if (auto v = p.integer("iterations", 0, 100000)) c.iterations = static_cast<int>(*v);
   if (auto v = p.integer("seed", 0, (1LL << 62))) c.seed = static_cast<std::uint64_t>(*v);
   if (auto v = p.num("inertia", 0.0, 1.5)) c.inertia = *v;
   if (auto v = p.num("c1", 0.0, 4.0)) c.c1 = *v;
   if (auto v = p.num("c2", 0.0, 4.0)) c.c2 = *v;
   if (auto v = p.num("vmax-frac", 1e-4, 1.0)) c.vmax_frac = *v;
+  if (auto v = p.integer("pattern", 0, 100000)) c.pattern_iterations = static_cast<int>(*v);
+  if (auto v = p.num("pattern-step", 1e-3, 1000.0)) c.pattern_step = *v;
+  if (auto v = p.integer("pattern-level", 1, 100000)) c.pattern_level_iterations = static_cast<int>(*v);
   return c;
 }
 

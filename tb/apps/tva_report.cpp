@@ -151,6 +151,7 @@ int run(int argc, char** argv) {
       if (a == "mpc_golden") {
         aj["particles"] = pso.particles;
         aj["iterations"] = pso.iterations;
+        aj["pattern_iterations"] = pso.pattern_iterations;
         per_scenario.push_back(r.requests);
         golden_names.push_back(sc.name);
         golden_traces.push_back(r.trace);

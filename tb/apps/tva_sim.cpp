@@ -111,7 +111,8 @@ int run(int argc, char** argv) {
   std::printf("allocator %s%s\n", alloc.c_str(),
               alloc == "mpc_golden"
                   ? (" (" + std::to_string(pso.particles) + " particles x " +
-                     std::to_string(pso.iterations) + " iterations)").c_str()
+                     std::to_string(pso.iterations) + " iterations + " +
+                     std::to_string(pso.pattern_iterations) + " pattern iterations)").c_str()
                   : "");
   std::printf("  J1e %.6g  J2e %.6g  J3e %.6g\n", m.j1e, m.j2e, m.j3e);
   std::printf("  max|beta| %.2f deg  max|kappa| %.3f  max|e_gamma| %.3f rad/s\n",

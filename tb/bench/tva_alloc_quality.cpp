@@ -29,6 +29,9 @@ constexpr const char* kUsage =
     "  --inertia W           PSO inertia w (default: PsoConfig)\n"
     "  --c1 C, --c2 C        PSO acceleration coefficients (default: PsoConfig)\n"
     "  --vmax-frac F         velocity clamp as a fraction of the range (default: PsoConfig)\n"
+    "  --pattern N           pattern-search iterations after the swarm's (default: PsoConfig)\n"
+    "  --pattern-step S      first pattern-search step [Nm] (default: PsoConfig)\n"
+    "  --pattern-level K     pattern-search iterations per step size (default: PsoConfig)\n"
     "  --pso-seed S          PSO random seed (default: PsoConfig)\n"
     "  --json OUT            write the result as a JSON object to OUT\n"
     "  --csv-out OUT         write per-instance costs (j_pso, j_exact, j_floor, gaps) to OUT\n"
@@ -100,6 +103,13 @@ int main(int argc, char** argv) {
     } else if (a == "--vmax-frac") {
       pc.vmax_frac = parse_double(a, value());
       if (!(pc.vmax_frac > 0.0)) fail("--vmax-frac must be > 0");
+    } else if (a == "--pattern") {
+      pc.pattern_iterations = static_cast<int>(parse_int(a, value(), 0, 1 << 20));
+    } else if (a == "--pattern-step") {
+      pc.pattern_step = parse_double(a, value());
+      if (!(pc.pattern_step > 0.0)) fail("--pattern-step must be > 0");
+    } else if (a == "--pattern-level") {
+      pc.pattern_level_iterations = static_cast<int>(parse_int(a, value(), 1, 1 << 20));
     } else if (a == "--pso-seed") {
       pc.seed = parse_u64(a, value());
     } else if (a == "--json") {
@@ -127,8 +137,8 @@ int main(int argc, char** argv) {
     };
     const tva::QualityReport q =
         tva::evaluate_quality(reqs, vp, tva::MpcConfig{}, pc, tva::ExactConfig{}, progress);
-    std::printf("instances %zu, particles %d, iterations %d, evaluations per solve %d\n",
-                q.instances, q.particles, q.iterations, q.evaluations_per_solve);
+    std::printf("instances %zu, particles %d, iterations %d + %d pattern, evaluations per solve %d\n",
+                q.instances, q.particles, q.iterations, q.pattern_iterations, q.evaluations_per_solve);
     std::printf("gap               median %.4f %%  p99 %.4f %%  max %.4f %%\n", q.gap_median_pct,
                 q.gap_p99_pct, q.gap_max_pct);
     std::printf("gap controllable  median %.4f %%  p99 %.4f %%  max %.4f %%\n",

@@ -78,7 +78,7 @@ int run(int argc, char** argv) {
   std::printf("solve time at %.0f MHz       %.2f us (paper %.3f ms)\n", kClockMhz,
               static_cast<double>(cycles) / kClockMhz, kPaperCycles / kClockMhz / 1000.0);
   std::printf("bound (evaluations x clocks per particle + pipeline depth) = %d x %d + %d = %d; this design is %.2fx it:\n"
-              "  set-up %d + synchronous-gbest drains %d (L = %d cycles after each of the first %d of the I + 1 iterations)"
+              "  set-up %d + synchronous-gbest drains %d (L = %d cycles after each of the first %d of the I + N + 1 iterations)"
               " + final %d\n",
               evaluations, interval, C::eval_latency, bound, static_cast<double>(cycles) / bound,
               hls::setup_cycles(), drains, C::eval_latency, C::iterations, hls::kFinalCycles);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "alloc/basic_allocators.hpp"
@@ -87,6 +89,30 @@ TEST(TorqueSpace, ProjectAndRepairAnyPoint) {
   }
 }
 
+// The pattern search's 12 moves of a step (torque_space.hpp) are the transfers of delta between
+// the 6 wheel pairs, each pair in both directions, once.
+TEST(TorqueSpace, PatternMovesAreSinglePairTransfers) {
+  const double delta = 48.0;
+  std::set<std::pair<int, int>> seen;  // (to, from)
+  for (int k = 0; k < kPatternMovesPerStep; ++k) {
+    StepCoords c{0.0, 0.0, 0.0};
+    for (int e = 0; e < 2; ++e) c[kPatternPairs[k / 4][e]] += kPatternSigns[k % 4][e] * delta;
+    const Wheels t = coords_to_torques(100.0, c), t0 = coords_to_torques(100.0, {0.0, 0.0, 0.0});
+    int to = -1, from = -1, moved = 0;
+    for (int i = 0; i < kWheels; ++i) {
+      const double d = t[i] - t0[i];
+      if (d == delta) to = i;
+      if (d == -delta) from = i;
+      moved += d != 0.0;
+    }
+    EXPECT_EQ(moved, 2) << k;
+    ASSERT_GE(to, 0) << k;
+    ASSERT_GE(from, 0) << k;
+    EXPECT_TRUE(seen.insert({to, from}).second) << "move " << k << " repeats a transfer";
+  }
+  EXPECT_EQ(seen.size(), 12u);
+}
+
 TEST(Pso, RepairPositionKeepsFeasibility) {
   const VehicleParams p;
   test::Uniform u(24);
@@ -142,10 +168,14 @@ TEST(Pso, DifferentSeedsDiffer) {
 TEST(Pso, EvaluationsAndRandomWordsPerSolve) {
   const VehicleParams p;
   const auto reqs = test::stress_requests(3, 33, p);
-  for (auto [np, ni] : {std::pair{16, 64}, std::pair{5, 3}, std::pair{1, 0}, std::pair{2, 7}}) {
+  struct Size {
+    int np, ni, nn;
+  };
+  for (auto [np, ni, nn] : {Size{16, 40, 24}, Size{5, 3, 2}, Size{1, 0, 0}, Size{2, 7, 0}, Size{1, 0, 3}}) {
     PsoConfig c;
     c.particles = np;
     c.iterations = ni;
+    c.pattern_iterations = nn;
     Pso pso(p, c);
     // Reference lanes, advanced by hand.
     std::uint64_t sm = c.seed;
@@ -161,10 +191,10 @@ TEST(Pso, EvaluationsAndRandomWordsPerSolve) {
         ++traces;
       });
       prev = res.plan;
-      EXPECT_EQ(res.evaluations, np * (ni + 1));
-      EXPECT_EQ(traces, ni + 1);
+      EXPECT_EQ(res.evaluations, np * (ni + nn + 1));
+      EXPECT_EQ(traces, ni + nn + 1);
       for (auto& g : ref)
-        for (int k = 0; k < np * (ni + 1); ++k) g.next();
+        for (int k = 0; k < np * (ni + nn + 1); ++k) g.next();
       for (int d = 0; d < kPsoDims; ++d) EXPECT_EQ(pso.lanes()[d].state(), ref[d].state()) << d;
     }
   }
@@ -218,6 +248,40 @@ TEST(Pso, RejectsBadConfig) {
   c = {};
   c.vmax_frac = 0.0;
   EXPECT_THROW(Pso(p, c), std::invalid_argument);
+  c = {};
+  c.pattern_iterations = -1;
+  EXPECT_THROW(Pso(p, c), std::invalid_argument);
+  c = {};
+  c.pattern_level_iterations = 0;
+  EXPECT_THROW(Pso(p, c), std::invalid_argument);
+  c = {};
+  c.pattern_step = 0.0;
+  EXPECT_THROW(Pso(p, c), std::invalid_argument);
+}
+
+// The swarm part is the same with and without the pattern search (same lanes, same moves), and
+// the pattern search only ever replaces the global best by a better point: its result is never
+// worse, and on the requests near the friction limit, where the slip penalty's dead zone makes
+// the valley narrow, it is better on most of them.
+TEST(Pso, PatternSearchOnlyLowersTheSwarmsBest) {
+  const VehicleParams p;
+  auto reqs = test::realistic_like(60, 37, p);
+  const auto more = test::stress_requests(60, 38, p);
+  reqs.insert(reqs.end(), more.begin(), more.end());
+  PsoConfig off;
+  off.pattern_iterations = 0;
+  const PsoConfig on;
+  ASSERT_GT(on.pattern_iterations, 0);
+  Pso a(p, off), b(p, on);
+  int lower = 0;
+  for (const auto& r : reqs) {
+    const MpcModel m(r, p);
+    const PsoResult ra = a.solve(m, std::nullopt), rb = b.solve(m, std::nullopt);
+    ASSERT_LE(rb.cost, ra.cost);
+    lower += rb.cost < ra.cost;
+    for (auto* pso : {&a, &b}) pso->reseed();
+  }
+  EXPECT_GT(lower, static_cast<int>(reqs.size()) / 2);
 }
 
 // ---- Independent implementation of the SPECIFICATION block of pso.hpp ----------------------
@@ -318,6 +382,32 @@ struct SpecPso {
       G = Xb[g];
       trace.push_back(fg);
     }
+    // Pattern search: moves of one step, +-delta on two of its three coordinates.
+    const int pair[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+    const double sign[4][2] = {{1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+    int cand = 0;
+    for (int n = 0; n < c.pattern_iterations; ++n) {
+      double delta = c.pattern_step;
+      for (int l = 0; l < n / c.pattern_level_iterations; ++l) delta /= 2;
+      for (int q = 0; q < P; ++q) {
+        for (auto& g9 : lane) g9.next();
+        const int j = cand / 12, k = cand % 12;
+        X[q] = G;
+        for (int e = 0; e < 2; ++e) {
+          double& xd = X[q][3 * j + pair[k / 4][e]];
+          xd = std::min(std::max(xd + sign[k % 4][e] * delta, lo), hi);
+        }
+        U[q] = repair(X[q], tt);
+        f[q] = m.cost(U[q]);
+        cand = cand == 35 ? 0 : cand + 1;
+      }
+      for (int q = 0; q < P; ++q)
+        if (f[q] < fb[q]) fb[q] = f[q], Xb[q] = X[q], Ub[q] = U[q];
+      for (int q = 0; q < P; ++q)
+        if (fb[q] < fg) fg = fb[q], g = q;
+      G = Xb[g];
+      trace.push_back(fg);
+    }
     best = Ub[g];
     return trace;
   }
@@ -328,10 +418,15 @@ TEST(Pso, MatchesTheSpecificationBitForBit) {
   auto reqs = test::realistic_like(15, 35, p);
   const auto more = test::stress_requests(15, 36, p);
   reqs.insert(reqs.end(), more.begin(), more.end());
-  for (auto [np, ni] : {std::pair{16, 64}, std::pair{7, 5}, std::pair{2, 3}}) {
+  struct Size {
+    int particles, iterations, pattern, level;
+  };
+  for (Size z : {Size{16, 40, 24, 3}, Size{16, 64, 0, 3}, Size{7, 5, 9, 2}, Size{2, 3, 40, 1}}) {
     PsoConfig c;
-    c.particles = np;
-    c.iterations = ni;
+    c.particles = z.particles;
+    c.iterations = z.iterations;
+    c.pattern_iterations = z.pattern;
+    c.pattern_level_iterations = z.level;
     Pso pso(p, c);
     SpecPso spec(p, c);
     std::optional<Plan> prev;

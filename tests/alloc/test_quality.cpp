@@ -55,6 +55,7 @@ TEST(Quality, ReportFieldsAndJson) {
   PsoConfig pc;
   pc.particles = 8;
   pc.iterations = 10;
+  pc.pattern_iterations = 2;
   int calls = 0;
   const QualityReport q = evaluate_quality(reqs, p, MpcConfig{}, pc, ExactConfig{},
                                            [&](std::size_t done, std::size_t total) {
@@ -65,7 +66,8 @@ TEST(Quality, ReportFieldsAndJson) {
   EXPECT_EQ(q.instances, 25u);
   EXPECT_EQ(q.particles, 8);
   EXPECT_EQ(q.iterations, 10);
-  EXPECT_EQ(q.evaluations_per_solve, 8 * 11);
+  EXPECT_EQ(q.pattern_iterations, 2);
+  EXPECT_EQ(q.evaluations_per_solve, 8 * 13);
   ASSERT_EQ(q.per_instance.size(), 25u);
   for (std::size_t k = 0; k < reqs.size(); ++k) {
     const auto& in = q.per_instance[k];
@@ -75,11 +77,11 @@ TEST(Quality, ReportFieldsAndJson) {
     EXPECT_GE(in.gap_ctrl_pct, in.gap_pct);  // the stricter figure
   }
   EXPECT_LE(q.gap_median_pct, q.gap_p99_pct);
-  // A weak swarm (88 evaluations) leaves a visible gap: the figure can fail.
+  // A weak swarm (104 evaluations) leaves a visible gap: the figure can fail.
   EXPECT_GT(q.gap_max_pct, 0.0);
   const std::string js = quality_json(q);
   for (const char* key : {"\"instances\": 25", "\"particles\": 8", "\"iterations\": 10",
-                          "\"evaluations_per_solve\": 88", "\"pso_gap_median_pct\"",
+                          "\"pattern_iterations\": 2", "\"evaluations_per_solve\": 104", "\"pso_gap_median_pct\"",
                           "\"pso_gap_p99_pct\"", "\"pso_gap_controllable_median_pct\"",
                           "\"pso_gap_controllable_p99_pct\""}) {
     EXPECT_NE(js.find(key), std::string::npos) << key << " in " << js;

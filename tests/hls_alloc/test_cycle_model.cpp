@@ -11,7 +11,7 @@ using namespace tva::hls;
 
 TEST(CycleModel, SolveFitsTheBudget) {
   constexpr int c = solve_cycles();
-  std::printf("[cycles] set-up %d + (I+1)(T P+L) = %d x (%d x %d + %d) + final %d = %d cycles (budget %d)\n",
+  std::printf("[cycles] set-up %d + (I+N+1)(T P+L) = %d x (%d x %d + %d) + final %d = %d cycles (budget %d)\n",
               setup_cycles(), FxConfig::iterations + 1, FxConfig::eval_interval, FxConfig::particles,
               FxConfig::eval_latency, kFinalCycles, c, kCycleBudget);
   EXPECT_EQ(c, setup_cycles() +
@@ -22,7 +22,7 @@ TEST(CycleModel, SolveFitsTheBudget) {
   // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 8 prologue
   // steps, then 45 + 4 H = 57 engine steps per wheel (38 for the model with Kx, 7 more for the
   // secant stiffness): 1 + 8 + 4 x 57 = 237 cycles (wheel 3's MzX_3 is the last output); the
-  // swarm (I + 1)(T P + L) + final = 65 x (6 x 16 + 14) + 2 = 7152.
+  // swarm (I + N + 1)(T P + L) + final = (40 + 24 + 1) x (6 x 16 + 14) + 2 = 7152.
   EXPECT_EQ(static_cast<int>(kSetupPrologueSteps.size()), 8);
   EXPECT_EQ(setup_wheel_steps(), 57);
   EXPECT_EQ(setup_cycles(), 237);

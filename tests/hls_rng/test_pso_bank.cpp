@@ -97,12 +97,15 @@ TEST(PsoRngBank, EqualsTheGoldenPsoLaneStreamsOverSolves) {
   const VehicleParams p;
   const auto reqs = requests(p);
   struct Size {
-    int particles, iterations;
+    int particles, iterations, pattern;
   };
-  for (Size s : {Size{PsoConfig{}.particles, PsoConfig{}.iterations}, Size{5, 3}, Size{1, 0}}) {
+  const PsoConfig def{};
+  for (Size s : {Size{def.particles, def.iterations, def.pattern_iterations}, Size{5, 3, 0}, Size{1, 0, 0},
+                 Size{3, 2, 5}}) {
     PsoConfig c;
     c.particles = s.particles;
     c.iterations = s.iterations;
+    c.pattern_iterations = s.pattern;
     Pso pso(p, c);
     PsoRngBank bank(c);
     std::optional<Plan> prev;
@@ -114,8 +117,8 @@ TEST(PsoRngBank, EqualsTheGoldenPsoLaneStreamsOverSolves) {
       const PsoResult res =
           pso.solve(m, prev, [&](int, double, const PsoPosition&, const Plan&) { ++traces; });
       prev = res.plan;
-      ASSERT_EQ(traces, c.iterations + 1);
-      ASSERT_EQ(res.evaluations, c.particles * (c.iterations + 1));
+      ASSERT_EQ(traces, c.iterations + c.pattern_iterations + 1);
+      ASSERT_EQ(res.evaluations, c.particles * (c.iterations + c.pattern_iterations + 1));
       for (int e = 0; e < res.evaluations; ++e) {  // one particle update per evaluation
         const PsoRngWords w = bank.draw();
         for (int d = 0; d < kPsoDims; ++d) {
@@ -126,7 +129,8 @@ TEST(PsoRngBank, EqualsTheGoldenPsoLaneStreamsOverSolves) {
       }
       expect_same_states(bank, pso.lanes(), "after a solve");
     }
-    EXPECT_EQ(words, static_cast<long long>(reqs.size()) * kPsoDims * s.particles * (s.iterations + 1));
+    EXPECT_EQ(words, static_cast<long long>(reqs.size()) * kPsoDims * s.particles *
+                         (s.iterations + s.pattern + 1));
   }
 }
 
@@ -139,6 +143,7 @@ TEST(PsoRngBank, FirstWordsGiveTheGoldenInitialPosition) {
   PsoConfig c;
   c.particles = 1;
   c.iterations = 0;
+  c.pattern_iterations = 0;
   const double lo = -2.0 * p.te_max, hi = 2.0 * p.te_max, range = hi - lo;  // as golden
   for (const AllocRequest& r : requests(p)) {
     Pso pso(p, c);  // fresh: particle 0 is random (no previous plan)

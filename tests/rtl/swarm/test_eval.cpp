@@ -56,8 +56,10 @@ constexpr int kIdxBits = [] {
 constexpr int kWordBits = 32;
 
 // Mode codes of in_mode_i (tva_cfg_pkg::EvalMode*, rtl/gen/emit_swarm.cpp).
-enum Mode : int { kMove = 0, kInitRandom = 1, kInitGiven = 2 };
-const char* mode_name(int m) { return m == kMove ? "MOVE" : (m == kInitRandom ? "INIT_RANDOM" : "INIT_GIVEN"); }
+enum Mode : int { kMove = 0, kInitRandom = 1, kInitGiven = 2, kPattern = 3 };
+const char* mode_name(int m) {
+  return m == kMove ? "MOVE" : (m == kInitRandom ? "INIT_RANDOM" : (m == kInitGiven ? "INIT_GIVEN" : "PATTERN"));
+}
 
 // The same repair with one pass: three of them are repair<Cfg> (checked below); used only to
 // show the plan between the RTL's repair stages when a comparison fails.
@@ -122,6 +124,8 @@ Expected reference(const FxModel& m, const Particle& p) {
     move_particle<Cfg>(p.w, p.xb, p.xg, x, v);
   } else if (p.mode == kInitRandom) {
     init_position<Cfg>(p.w, x, v);
+  } else if (p.mode == kPattern) {
+    offset_position<Cfg>(p.xg, p.v, x, v);
   } else {
     for (int d = 0; d < kDims; ++d) v[d] = 0;
   }
@@ -195,9 +199,10 @@ SatFlags cost_saturations(const FxModel& m, const FxPlan& u) {
 
 // What the compared particles exercised (from the C++ reference), printed per test.
 struct Coverage {
-  long modes[3] = {};
+  long modes[4] = {};
   long v_clamped = 0;  // coordinates whose new velocity is +-vmax (MOVE)
   long x_clamped = 0;  // coordinates whose new position is lo or hi (MOVE)
+  long x_clamped_pattern = 0;  // the same for PATTERN
   long pass_active[Cfg::repair_passes + 1] = {};  // steps that repair pass k (1..) changed
   long cost_saturated = 0;
   long sat_x_acc = 0, sat_mz_acc = 0, sat_err = 0, sat_slip = 0, sat_xterm = 0;  // plans
@@ -213,6 +218,9 @@ struct Coverage {
         if (e.vm[d] == vmax || e.vm[d] == nvmax) ++v_clamped;
         if (e.xm[d] == lo || e.xm[d] == hi) ++x_clamped;
       }
+    }
+    if (e.in.mode == kPattern) {
+      for (int d = 0; d < kDims; ++d) x_clamped_pattern += e.in.v[d] != VelT(0) && (e.xm[d] == lo || e.xm[d] == hi);
     }
     for (int k = 1; k <= Cfg::repair_passes; ++k) {
       for (int j = 0; j < kH; ++j) {
@@ -231,9 +239,10 @@ struct Coverage {
     back_mz += e.sat.mz_back;
   }
   void print(const char* what) const {
-    std::printf("%s: modes move/random/given %ld/%ld/%ld; coordinates with |v'| = vmax %ld, x' at the "
-                "box %ld; steps changed by repair pass 1/2/3 %ld/%ld/%ld; cost saturated %ld\n",
-                what, modes[0], modes[1], modes[2], v_clamped, x_clamped, pass_active[1], pass_active[2],
+    std::printf("%s: modes move/random/given/pattern %ld/%ld/%ld/%ld; coordinates with |v'| = vmax %ld, x' at the "
+                "box %ld (pattern %ld); steps changed by repair pass 1/2/3 %ld/%ld/%ld; cost saturated %ld\n",
+                what, modes[0], modes[1], modes[2], modes[3], v_clamped, x_clamped, x_clamped_pattern,
+                pass_active[1], pass_active[2],
                 pass_active[Cfg::repair_passes], cost_saturated);
     std::printf("%s: plans with a saturating x += G u %ld (back inside later %ld), Mz += M u %ld (%ld), "
                 "ErrT %ld, SlipT %ld, XTermT %ld\n",
@@ -513,7 +522,7 @@ T near(const T& v, long long k) {
 Particle random_particle(const FxModel& m, std::mt19937_64& g, unsigned idx) {
   Particle p;
   const int c = static_cast<int>(g() % 100);
-  p.mode = c < 70 ? kMove : (c < 85 ? kInitRandom : kInitGiven);
+  p.mode = c < 60 ? kMove : (c < 75 ? kInitRandom : (c < 88 ? kInitGiven : kPattern));
   p.idx = idx & ((1u << kIdxBits) - 1);
   // Half of the particles as in a converging swarm: bests near the position, small velocity
   // (the velocity is then rarely clamped and its rounding is exercised).
@@ -535,6 +544,13 @@ Particle random_particle(const FxModel& m, std::mt19937_64& g, unsigned idx) {
     }
   }
   if (p.mode == kInitGiven && g() % 2) warm_coords(m, g, p.x);
+  if (p.mode == kPattern && g() % 2) {
+    // a candidate of the solve's own pattern search (any move, any level), the global best on
+    // a point the swarm reaches or at the box's edge
+    pattern_offsets<Cfg>(static_cast<int>(g() % Cfg::pattern_moves), static_cast<int>(g() % Cfg::pattern_levels), p.v);
+    if (g() % 4 == 0)
+      for (int d = 0; d < kDims; ++d) p.xg[d] = from_raw<PosT>(g() % 2 ? Cfg::pos_hi_raw : Cfg::pos_lo_raw);
+  }
   return p;
 }
 
@@ -673,6 +689,8 @@ TEST(RtlEval, EdgeCaseModelsEveryClock) {
   EXPECT_EQ(b.compared(), 160L * 300L);
   b.coverage().print("edge cases");
   EXPECT_GT(b.coverage().pass_active[Cfg::repair_passes], 0);
+  EXPECT_GT(b.coverage().modes[kPattern], 0);
+  EXPECT_GT(b.coverage().x_clamped_pattern, 0);  // a pattern offset pushed against the box
 }
 
 TEST(RtlEval, SyntheticFullRangeModels) {
