@@ -50,26 +50,31 @@ std::vector<Scenario> standard_scenarios() {
   // paper gives no pedal profile. DECISION: the driver presses the pedal just before the lane
   // change (X = 60 m; the course enters it at 70 m) and holds it through the lane change up to
   // the slope (X = 200 m), then holds the speed reached. Two pedal positions, both set by the
-  // road and the manoeuvre, not by any allocator's result:
-  //  - "_traction": the grip the lane change leaves. With the speed held, the lane change on
+  // road, the manoeuvre and the uncontrolled car, not by any allocator's result:
+  //  - "_traction": critical in the paper's sense, the drive demand at which, without control,
+  //    the ground cannot carry it and a wheel spins past kappa = 0.3: the smallest demand on a
+  //    grid of 0.01 mu M g Re at which the equal split (`none`, no steering compensation)
+  //    does, kCriticalTractionShare (scenario.hpp) = 0.66 mu M g Re = 766 Nm. Measured with
+  //    `tva_sim --scenario dlc_mu0.3_60kmh_traction --pedal-grip S --allocator none` for
+  //    S = 0.44 .. 0.66: max |kappa| rises from 0.028 to 0.209 at 0.65 (past the force peak,
+  //    recovering), 298 at 0.66; tests/tb pins both ends. On the lane change's lateral forces
+  //    this is more than the road leaves for traction (below), so the sum constraint (24) hands
+  //    every allocator more torque than its wheels carry at the lane change's peaks.
+  //  - "_grip": the grip the lane change leaves. With the speed held, the lane change on
   //    mu = 0.3 peaks at |ay| = 2.66 m/s^2 = 0.905 mu g (dlc_mu0.3_60kmh); the friction circle
   //    leaves sqrt(1 - 0.905^2) = 0.43 of mu M g for traction: Tt = 0.43 mu M g Re = 496 Nm.
   //    Spread evenly that is 124 Nm a wheel; the yaw moment the upper controller asks for comes
   //    on top of it at the outer wheels while the lane change unloads the inner ones.
-  //  - "_grip": the road's whole grip on the flat, mu M g Re = 1,160 Nm, 290 Nm a wheel against
-  //    the 242 Nm a statically loaded rear wheel carries (mu Fz Re). With the lane change's
-  //    lateral forces on top, it is more than the road can carry in total: the sum constraint
-  //    (24) then leaves every allocator a spinning wheel; it shows the paper's no-control case.
   constexpr double kLaneChangeLateralShare = 0.905;  // max |ay| / (mu g), measured as above
   Scenario tr = lo;
   tr.name = kTractionScenario;
-  tr.pedal.position = grip_pedal(
-      tr.mu, std::sqrt(1.0 - kLaneChangeLateralShare * kLaneChangeLateralShare));
+  tr.pedal.position = grip_pedal(tr.mu, kCriticalTractionShare);
   tr.pedal.from_x = 60.0;
   tr.pedal.to_x = tr.slope_start_x;
   Scenario gr = tr;
   gr.name = kGripScenario;
-  gr.pedal.position = grip_pedal(gr.mu, 1.0);
+  gr.pedal.position = grip_pedal(
+      gr.mu, std::sqrt(1.0 - kLaneChangeLateralShare * kLaneChangeLateralShare));
 
   // Section 5.2.1, Fig. 3: on mu = 0.8 "the vehicle begin climbing at 10 s, the vehicle velocity
   // will be reduced and the motor torque begin to increase for overcoming the influence of

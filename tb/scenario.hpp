@@ -33,13 +33,18 @@ struct Scenario {
 // The paper's runs of Section 5.2 and its critical driving condition (scenario.cpp):
 //   "dlc_mu0.8_80kmh"           mu 0.8, 80 km/h, 17 % grade, speed held
 //   "dlc_mu0.3_60kmh"           mu 0.3, 60 km/h, 8 % grade, speed held
-//   "dlc_mu0.3_60kmh_traction"  mu 0.3, 60 km/h, the pedal at the grip the lane change leaves
-//   "dlc_mu0.3_60kmh_grip"      mu 0.3, 60 km/h, the pedal at the road's whole grip
+//   "dlc_mu0.3_60kmh_traction"  mu 0.3, 60 km/h, the pedal at which the uncontrolled car spins
+//                               a wheel past kappa = 0.3 (the paper's critical condition)
+//   "dlc_mu0.3_60kmh_grip"      mu 0.3, 60 km/h, the pedal at the grip the lane change leaves
 //   "dlc_mu0.8_80kmh_climb"     mu 0.8, 80 km/h, 17 % grade climbed on the pedal near saturation
 std::vector<Scenario> standard_scenarios();
 // Names of the critical-condition scenarios, for the programs that single them out.
 inline constexpr const char* kTractionScenario = "dlc_mu0.3_60kmh_traction";
 inline constexpr const char* kGripScenario = "dlc_mu0.3_60kmh_grip";
+// The traction scenario's demand as a share of mu M g Re: the smallest on a grid of 0.01 at
+// which `none` spins a wheel past kappa = 0.3 there (scenario.cpp; tests/tb checks both ends).
+inline constexpr double kCriticalTractionShare = 0.66;
+inline constexpr double kCriticalShareGrid = 0.01;
 // The pedal position whose demand p x 4 Te_max equals the traction the road can give the whole
 // car on the flat, mu M g Re, times `share` (clamped to [0, 1]).
 double grip_pedal(double mu, double share, const VehicleParams& vp = {});

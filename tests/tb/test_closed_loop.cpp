@@ -155,6 +155,24 @@ TEST(ClosedLoop, FullPedalOnIceRunsToTheEndWithEveryAllocator) {
   }
 }
 
+// The traction scenario is critical in the paper's sense: without control a wheel spins past
+// kappa = 0.3; one grid step less pedal and the equal split still carries it (the scenario's
+// demand is the smallest such, tb/scenario.cpp). Every wheel state is a plant state: no abort.
+TEST(CriticalCondition, TheTractionDemandIsTheSmallestThatSpinsTheUncontrolledCar) {
+  const Scenario sc = scenario_by_name(kTractionScenario);
+  EXPECT_DOUBLE_EQ(sc.pedal.position, grip_pedal(sc.mu, kCriticalTractionShare));
+  const RunResult& at = run_cached(kTractionScenario, "none");
+  EXPECT_TRUE(at.aborted.empty()) << at.aborted;
+  EXPECT_GT(at.metrics.max_abs_kappa, 0.3);
+  Scenario below = sc;
+  below.pedal.position = grip_pedal(sc.mu, kCriticalTractionShare - kCriticalShareGrid);
+  const RunResult r = run_one(below, "none");
+  EXPECT_TRUE(r.aborted.empty()) << r.aborted;
+  EXPECT_LE(r.metrics.max_abs_kappa, 0.3);
+  std::printf("none: max|kappa| %.3f at %.2f mu M g Re, %.3f at %.2f\n", at.metrics.max_abs_kappa,
+              kCriticalTractionShare, r.metrics.max_abs_kappa, kCriticalTractionShare - kCriticalShareGrid);
+}
+
 TEST(ClosedLoop, NoneRunsWithoutSteeringCompensation) {
   const RunResult& r = run_cached("dlc_mu0.8_80kmh", "none");
   for (const TraceRow& row : r.trace) ASSERT_DOUBLE_EQ(row.delta_f, 0.0);
