@@ -39,6 +39,13 @@ double peak_slip(const VehicleParams& vp, double mu, int wheel) {
   return tyre_peak_slip(make_tyre(vp, is_front(wheel)), mu, vp.static_load(wheel));
 }
 
+double road_traction_limit(const TraceRow& r, double mu, const VehicleParams& vp) {
+  const TyreParams front = make_tyre(vp, true), rear = make_tyre(vp, false);
+  double sum = 0.0;
+  for (int i = 0; i < kWheels; ++i) sum += tyre_peak_fx(i < 2 ? front : rear, mu, r.fz[i], r.alpha[i]);
+  return vp.r_e * sum;
+}
+
 bool slip_penalty_active(const TraceRow& r, const Wheels& t_prev, double mu,
                          const VehicleParams& vp) {
   AllocRequest q;
@@ -82,6 +89,9 @@ Metrics compute_metrics(const std::vector<TraceRow>& trace, const Wheels& tc_ini
   Wheels t_prev = tc_initial;
   for (const TraceRow& r : trace) {
     if (slip_penalty_active(r, t_prev, sc.mu, vp)) ++m.slip_penalty_active_steps;
+    if (r.tt > road_traction_limit(r, sc.mu, vp)) {
+      if (m.demand_beyond_road_steps++ == 0) m.demand_beyond_road_first_s = r.t;
+    }
     t_prev = r.tc;
     const double eb = r.beta - r.beta_r, eg = r.gamma - r.gamma_r;
     e1.push_back(eb * eb + eg * eg);
@@ -92,7 +102,10 @@ Metrics compute_metrics(const std::vector<TraceRow>& trace, const Wheels& tc_ini
     m.max_abs_e_gamma = std::max(m.max_abs_e_gamma, std::abs(eg));
     for (int i = 0; i < kWheels; ++i) {
       m.max_abs_kappa = std::max(m.max_abs_kappa, std::abs(r.kappa[i]));
-      if (std::abs(r.kappa[i]) > m.kappa_peak[i]) m.spin_time_s[i] += dt;
+      if (std::abs(r.kappa[i]) > m.kappa_peak[i]) {
+        m.spin_time_s[i] += dt;
+        if (m.first_spin_s < 0) m.first_spin_s = r.t;
+      }
       const double p = r.te[i] * r.omega[i];
       e_net += p * dt;
       e_drive += std::max(p, 0.0) * dt;

@@ -42,6 +42,15 @@ double peak_slip(const VehicleParams& vp, double mu, int wheel);
 bool slip_penalty_active(const TraceRow& r, const Wheels& t_prev, double mu,
                          const VehicleParams& vp);
 
+// DECISION (demand beyond the road, the physical witness of the critical condition): the most
+// drive torque the four tyres can put on the road in a period, at that period's loads and slip
+// angles: road_traction_limit() = Re sum_i max_kappa Fx_i(kappa; Fz_i, alpha_i, mu) with the
+// plant's combined-slip Magic Formula (tyre_peak_fx). In a period whose demand Tt is above it,
+// no allocation that meets the sum of eq. (24) keeps every wheel gripping at those slip angles:
+// the excess spins wheels up. (The slip angles are the period's own: less lateral grip asked
+// would leave more for traction. The wheels' inertia and the resistances are left out.)
+double road_traction_limit(const TraceRow& r, double mu, const VehicleParams& vp);
+
 struct Metrics {
   double j1e = 0, j2e = 0, j3e = 0;
   double max_abs_beta_deg = 0;
@@ -50,6 +59,9 @@ struct Metrics {
   Wheels spin_time_s{};              // time with |kappa_i| beyond kappa_peak_i (wheel spin)
   double spin_time_max_s = 0;        // the largest of spin_time_s
   int slip_penalty_active_steps = 0; // periods with slip_penalty_active()
+  int demand_beyond_road_steps = 0;  // periods with tt > road_traction_limit()
+  double demand_beyond_road_first_s = -1;  // time of the first of them (-1: none)
+  double first_spin_s = -1;          // first time a wheel is past its force peak (-1: never)
   bool aborted = false;              // the run ended before its duration (see verdict)
   double max_abs_e_gamma = 0;        // [rad/s]
   double energy_drive_kj = 0;        // integral sum_i max(Te_i omega_i, 0) dt

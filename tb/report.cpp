@@ -396,10 +396,13 @@ std::string report_markdown(const Json& report) {
           "The paper: without control \"the kappa on no-control condition is beyond 0.3\", with"
           " MPC allocation \"kappa is controlled in the range of 0.02\". Per critical scenario"
           " and allocator, what this project measures (wheel spin: the longest time a wheel"
-          " spends past its tyre's force peak):\n\n"
+          " spends past its tyre's force peak; demand beyond the road: periods in which the drive"
+          " demand Tt exceeds Re sqrt((mu M g cos theta)^2 - (M ay)^2), the most the four tyres"
+          " together carry along the car beside the lateral acceleration, tb/metrics.hpp):\n\n"
           "| scenario | allocator | max abs kappa | beyond 0.3 | within 0.02 | wheel spin [s] |"
-          " slip penalty steps | yaw stable | completed | aborted |\n"
-          "|---|---|---|---|---|---|---|---|---|---|\n";
+          " slip penalty steps | demand beyond the road [steps] | ... first [s] | first spin [s] |"
+          " yaw stable | completed | aborted |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const Json* runs = c->find("runs");
     if (runs->members()) {
       for (const auto& [sn, sj] : *runs->members()) {
@@ -410,6 +413,9 @@ std::string report_markdown(const Json& report) {
              << (getb(a, "within_paper_mpc_range") ? "yes" : "no") << " | "
              << num(get(a, "spin_time_max_s"), "%.2f") << " | "
              << num(get(a, "slip_penalty_active_steps"), "%.0f") << " | "
+             << num(get(a, "demand_beyond_road_steps"), "%.0f") << " | "
+             << (get(a, "demand_beyond_road_first_s") < 0 ? std::string("-") : num(get(a, "demand_beyond_road_first_s"), "%.2f")) << " | "
+             << (get(a, "first_spin_s") < 0 ? std::string("-") : num(get(a, "first_spin_s"), "%.2f")) << " | "
              << (getb(a, "yaw_stable") ? "yes" : "no") << " | "
              << (getb(a, "completed") ? "yes" : "no") << " | "
              << (getb(a, "aborted") ? "yes" : "no") << " |\n";

@@ -58,6 +58,9 @@ Json metrics_json(const Metrics& m) {
   j["spin_time_s"] = st;
   j["spin_time_max_s"] = m.spin_time_max_s;
   j["slip_penalty_active_steps"] = m.slip_penalty_active_steps;
+  j["demand_beyond_road_steps"] = m.demand_beyond_road_steps;
+  j["demand_beyond_road_first_s"] = m.demand_beyond_road_first_s;
+  j["first_spin_s"] = m.first_spin_s;
   j["aborted"] = m.aborted;
   j["completed"] = m.completed;
   j["verdict"] = m.verdict;

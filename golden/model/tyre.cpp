@@ -98,4 +98,31 @@ double tyre_peak_slip(const TyreParams& t, double mu, double fz) {
   return 0.5 * (a + b);
 }
 
+double tyre_peak_fx(const TyreParams& t, double mu, double fz, double alpha) {
+  if (!(fz > 0.0) || !(mu > 0.0)) return 0.0;
+  const auto fx = [&](double k) { return tyre_force(t, mu, fz, k, alpha).fx; };
+  // Grid, then golden-section refinement on the bracket around the best grid point.
+  constexpr int kGrid = 200;
+  constexpr double kStep = 1.0 / kGrid;
+  double best = kStep, fbest = fx(kStep);
+  for (int k = 2; k <= kGrid; ++k) {
+    const double f = fx(kStep * k);
+    if (f > fbest) {
+      fbest = f;
+      best = kStep * k;
+    }
+  }
+  double a = std::max(1e-9, best - kStep), b = std::min(1.0, best + kStep);
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int k = 0; k < 40; ++k) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (fx(c) > fx(d)) {
+      b = d;
+    } else {
+      a = c;
+    }
+  }
+  return std::max(fbest, fx(0.5 * (a + b)));
+}
+
 }  // namespace tva

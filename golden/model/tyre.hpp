@@ -29,6 +29,11 @@ double tyre_fy0(const TyreParams& p, double mu, double fz, double alpha);  // al
 // edge of the tyre's stable range (past it more slip gives less force).
 double tyre_peak_slip(const TyreParams& p, double mu, double fz);
 
+// The greatest driving force the tyre gives at slip angle alpha: max over kappa in (0, 1] of the
+// combined-slip tyre_force(...).fx [N] (0 for a lifted wheel or no friction). With alpha = 0 it
+// is the pure-slip peak mu Fz.
+double tyre_peak_fx(const TyreParams& p, double mu, double fz, double alpha);
+
 // Combined-slip weighting functions (1 at zero slip, in (0, 1] otherwise within the book's range).
 double tyre_gx_alpha(const TyreParams& p, double kappa, double alpha);
 double tyre_gy_kappa(const TyreParams& p, double kappa, double alpha);

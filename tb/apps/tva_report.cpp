@@ -55,7 +55,8 @@ tva::Json critical_condition_json(const tva::Json& report) {
     Json sj = Json::object();
     for (const auto& [an, a] : *al->members()) {
       Json aj = Json::object();
-      for (const char* k : {"max_abs_kappa", "spin_time_max_s", "slip_penalty_active_steps"}) {
+      for (const char* k : {"max_abs_kappa", "spin_time_max_s", "slip_penalty_active_steps",
+                            "demand_beyond_road_steps", "demand_beyond_road_first_s", "first_spin_s"}) {
         if (const Json* v = a.find(k)) aj[k] = v->as_number();
       }
       for (const char* k : {"yaw_stable", "completed", "aborted"}) {

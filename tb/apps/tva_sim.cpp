@@ -121,6 +121,8 @@ int run(int argc, char** argv) {
               "RL %.2f RR %.2f s;  slip penalty active in %d periods\n",
               m.kappa_peak[0], m.kappa_peak[2], m.spin_time_s[0], m.spin_time_s[1],
               m.spin_time_s[2], m.spin_time_s[3], m.slip_penalty_active_steps);
+  std::printf("  drive demand beyond the road's traction limit in %d periods (first at %.2f s); first wheel spin at %.2f s (-1: none)\n",
+              m.demand_beyond_road_steps, m.demand_beyond_road_first_s, m.first_spin_s);
   std::printf("  energy drive %.1f kJ  net %.1f kJ\n", m.energy_drive_kj, m.energy_net_kj);
   std::printf("  cone hits %d  lane excess %.2f m  max lateral dev %.2f m  max heading err "
               "%.1f deg\n",

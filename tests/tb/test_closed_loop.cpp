@@ -164,6 +164,9 @@ TEST(CriticalCondition, TheTractionDemandIsTheSmallestThatSpinsTheUncontrolledCa
   const RunResult& at = run_cached(kTractionScenario, "none");
   EXPECT_TRUE(at.aborted.empty()) << at.aborted;
   EXPECT_GT(at.metrics.max_abs_kappa, 0.3);
+  // The demand is more than the road carries beside the lane change's lateral forces: no
+  // allocation that meets the sum of eq. (24) keeps every wheel gripping there.
+  EXPECT_GT(run_cached(kTractionScenario, "mpc_exact").metrics.demand_beyond_road_steps, 50);
   Scenario below = sc;
   below.pedal.position = grip_pedal(sc.mu, kCriticalTractionShare - kCriticalShareGrid);
   const RunResult r = run_one(below, "none");

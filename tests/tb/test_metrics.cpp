@@ -135,5 +135,23 @@ TEST(Metrics, ConeHitWhenBodyCrossesALaneLine) {
   EXPECT_TRUE(m.lanes_passed);
 }
 
+// The road's traction limit: without slip angles the four pure-slip peaks mu Fz_i times Re (the
+// Magic Formula's D); a slip angle on a wheel lowers its share (combined slip); a lifted wheel
+// gives none.
+TEST(Metrics, RoadTractionLimitIsTheTyresGreatestDrivingForce) {
+  const VehicleParams vp{};
+  TraceRow r;
+  r.fz = {3900.0, 3900.0, 2800.0, 2800.0};
+  const double mu = 0.3, full = mu * (3900.0 + 3900.0 + 2800.0 + 2800.0) * vp.r_e;
+  EXPECT_NEAR(road_traction_limit(r, mu, vp), full, 1e-6 * full);
+  r.alpha = {0.05, 0.05, 0.05, 0.05};
+  const double turning = road_traction_limit(r, mu, vp);
+  EXPECT_LT(turning, 0.9 * full);
+  EXPECT_GT(turning, 0.0);
+  r.alpha = {};
+  r.fz[0] = 0.0;
+  EXPECT_NEAR(road_traction_limit(r, mu, vp), full - mu * 3900.0 * vp.r_e, 1e-6 * full);
+}
+
 }  // namespace
 }  // namespace tva
