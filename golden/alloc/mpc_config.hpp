@@ -74,11 +74,12 @@ struct MpcConfig {
 // hides: where the slip penalty acts its dead zone makes the cost's valley narrow along one
 // wheel's torque and flat along the others, and the torque-rate index J3e of eq. (28)
 // integrates any noise left in the plan squared over 1,500 steps. Measured J3e over mpc_exact
-// (dlc_mu0.3_60kmh_traction / dlc_mu0.3_60kmh / dlc_mu0.8_80kmh): 16 x 64 without the pattern
+// (dlc_mu0.3_60kmh_grip / dlc_mu0.3_60kmh / dlc_mu0.8_80kmh): 16 x 64 without the pattern
 // search +1,710 % / +0.8 % / +1.6 %; 16 x 40 + 24 from 32 Nm +7.5 % / +1.1 % / +1.2 %, from
 // 48 Nm +3.6 % / +2.0 % / +2.1 %; 16 x 34 + 30 from 48 Nm +2.3 % / +0.4 % / +0.5 % (chosen;
-// the report's quality sections give the current figures). On the 1,500 requests of
-// mpc_golden's traction run the chosen setting's gap is p99 0.0006 % (16 x 64: 0.17 %). The
+// dlc_mu0.3_60kmh_traction, where wheels spin: +7.0 %; the report's quality sections give the
+// current figures). On the 1,500 requests of mpc_golden's grip run the chosen setting's gap
+// is p99 0.0006 % (16 x 64: 0.17 %), on the traction run's 0.0009 %. The
 // step halves 9 times, from 48 Nm to 0.094 Nm, every size exactly on the fixed-point
 // coordinate grid (hls/alloc/config.hpp asserts it).
 // Hardware budget: the synchronous swarm waits at the end of every iteration for its last

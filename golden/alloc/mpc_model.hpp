@@ -34,7 +34,7 @@
 // its friction limit then looks as stiff to the model as a gripping one: the model predicts that
 // its slip falls back to u / (Re Kx) within one period whatever the measured slip, so the slip
 // penalty sees no spinning wheel and the MPC keeps loading it (measured on
-// dlc_mu0.3_60kmh_traction with mpc_exact: max |kappa| 0.113 with Kx, 0.030 with the secant).
+// dlc_mu0.3_60kmh_grip with mpc_exact: max |kappa| 0.113 with Kx, 0.030 with the secant).
 // The paper calls its problem a sequential QP; re-linearising the tyre at the measured slip is
 // that step. Past the linear tyre's friction limit (|k| Kx > mu Fz) the stiffness is the secant
 // through the measured operating point of a saturating tyre, Fx = mu Fz at kappa = k: Ck =

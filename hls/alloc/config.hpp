@@ -22,15 +22,20 @@
 // product, as is the terminal term's x(k+3)^2 (29 b). The set-up runs once per solve on one
 // product engine and uses up to 41-bit words.
 //
-// DECISION (word lengths, tools/README.md): slip_frac 18, coef_width 18 = the smallest
-// configuration of the word-length sweep whose median and p99 cost gaps are both at least
-// kWordLengthMargin = 10 times below the targets (csim_quality.hpp; measured over 5,500 requests:
-// 1,000 at the friction limit and the closed loops of dlc_mu0.8_80kmh, dlc_mu0.3_60kmh and the
-// critical dlc_mu0.3_60kmh_traction, where measured slips are past the limit: median 0.0002 %,
-// p99 0.25 % against 1 % / 3 %; 17 bits give p99 0.39 %). "Smallest" counts the slip state's bits first, then 18-bit multiplier
-// operands: a coefficient of 14 bits costs the same 18x18 block as one of 18, so 18 is kept (lower
-// p99). slip_frac sets the resolution of the slip penalty's dead zone (eq. (18)); x(k+j) and
-// Mz(k+j) themselves are exact (response form below).
+// DECISION (word lengths, tools/README.md): slip_frac 18, coef_width 18. The word-length sweep
+// measures the cost gap to the golden PSO over 5,500 requests (1,000 at the friction limit and
+// the closed loops of dlc_mu0.8_80kmh, dlc_mu0.3_60kmh and the critical dlc_mu0.3_60kmh_traction);
+// every slip_frac from 14 up keeps median and p99 at least kWordLengthMargin = 10 times below the
+// targets (csim_quality.hpp; 14 bits: p99 0.25 %, 18 bits: 0.018 %, against 3 %). The pooled gap
+// hides what the dead zone's resolution does in the loop where the slip penalty acts: the
+// quantised penalty is a staircase along the penalised wheel's torque, and the swarm's plans
+// step along it from period to period. mpc_csim's J3e on dlc_mu0.3_60kmh_grip (golden 1.44e6,
+// exact 1.41e6) at slip_frac 14 / 16 / 17 / 18 / 20: 1.44e7 / 7.2e6 / 4.5e6 / 3.4e6 / 2.0e6; on
+// the paper's dlc_mu0.3_60kmh 7.51e5 at every one of them. 18 is the widest that keeps the core
+// inside its LUT budget with the 23-bit squarers of the dead zone (97.8 % of 20,000 LUT6);
+// "smallest" in the sweep counts the slip state's bits first, then 18-bit multiplier operands:
+// a coefficient of 14 bits costs the same 18x18 block as one of 18, so 18 is kept (lower p99).
+// x(k+j) and Mz(k+j) themselves are exact (response form below).
 #ifndef TVA_HLS_ALLOC_CONFIG_HPP
 #define TVA_HLS_ALLOC_CONFIG_HPP
 
