@@ -239,24 +239,21 @@ TEST(Pso, TraceIsMonotoneAndEndsAtTheResult) {
 
 TEST(Pso, RejectsBadConfig) {
   const VehicleParams p;
-  PsoConfig c;
-  c.particles = 0;
-  EXPECT_THROW(Pso(p, c), std::invalid_argument);
-  c = {};
-  c.iterations = -1;
-  EXPECT_THROW(Pso(p, c), std::invalid_argument);
-  c = {};
-  c.vmax_frac = 0.0;
-  EXPECT_THROW(Pso(p, c), std::invalid_argument);
-  c = {};
-  c.pattern_iterations = -1;
-  EXPECT_THROW(Pso(p, c), std::invalid_argument);
-  c = {};
-  c.pattern_level_iterations = 0;
-  EXPECT_THROW(Pso(p, c), std::invalid_argument);
-  c = {};
-  c.pattern_step = 0.0;
-  EXPECT_THROW(Pso(p, c), std::invalid_argument);
+  const std::vector<void (*)(PsoConfig&)> bad{
+      [](PsoConfig& c) { c.particles = 0; },
+      [](PsoConfig& c) { c.iterations = -1; },
+      [](PsoConfig& c) { c.vmax_frac = 0.0; },
+      [](PsoConfig& c) { c.pattern_iterations = -1; },
+      [](PsoConfig& c) { c.pattern_level_iterations = 0; },
+      [](PsoConfig& c) { c.pattern_step = 0.0; },
+      [](PsoConfig& c) { c.pattern_step = std::numeric_limits<double>::infinity(); },
+  };
+  for (std::size_t k = 0; k < bad.size(); ++k) {
+    PsoConfig c;
+    bad[k](c);
+    EXPECT_THROW(Pso(p, c), std::invalid_argument) << "case " << k;
+  }
+  EXPECT_NO_THROW(Pso(p, PsoConfig{}));
 }
 
 // The swarm part is the same with and without the pattern search (same lanes, same moves), and
