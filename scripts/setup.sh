@@ -17,6 +17,7 @@ PACKAGES=(
   clang libclang-rt-14-dev             # libFuzzer target on the host-side frame parser
   python3-serial socat                 # serial clients of the pty bridge (tests, scripts)
   tcl                                  # tclsh: checks of the Quartus and Catapult scripts
+  slurmctld slurmd slurm-client munge  # campaigns' Slurm backend; its test's one-node cluster
 )
 
 case "${1:-}" in

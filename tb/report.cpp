@@ -22,8 +22,9 @@
 namespace tva {
 
 std::unique_ptr<Allocator> make_allocator_with(const std::string& name, const VehicleParams& vp,
-                                               const PsoConfig& pso) {
-  if (name == "mpc_golden") return std::make_unique<MpcGoldenAllocator>(vp, MpcConfig{}, pso);
+                                               const PsoConfig& pso, const MpcConfig& mc) {
+  if (name == "mpc_golden") return std::make_unique<MpcGoldenAllocator>(vp, mc, pso);
+  if (name == "mpc_exact") return std::make_unique<MpcExactAllocator>(vp, mc);
   // The fixed-point C simulation has the one configuration of hls/alloc/config.hpp.
   if (name == "mpc_csim") return std::make_unique<hls::CsimAllocator>();
 #ifdef TVA_HAVE_RTL
@@ -193,9 +194,9 @@ RunResult run_with(const Scenario& sc, Allocator& alloc, const ControlParams& cp
 
 RunResult run_one(const Scenario& sc, const std::string& allocator, const PsoConfig& pso,
                   const ControlParams& cp, bool record_requests,
-                  const std::function<void(int, int)>& progress) {
+                  const std::function<void(int, int)>& progress, const MpcConfig& mc) {
   const VehicleParams vp{};
-  std::unique_ptr<Allocator> alloc = make_allocator_with(allocator, vp, pso);
+  std::unique_ptr<Allocator> alloc = make_allocator_with(allocator, vp, pso, mc);
   return run_with(sc, *alloc, cp, record_requests, progress);
 }
 

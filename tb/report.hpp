@@ -22,8 +22,10 @@ namespace tva {
 // for "mpc_golden", "mpc_csim", the fixed-point C simulation of hls/alloc, and (when the RTL is
 // built, TVA_HAVE_RTL) "mpc_rtl_core", the Verilated RTL top called directly, and "mpc_rtl", the
 // Verilated board top over the virtual RS232 line at 921,600 baud.
+// `mc`: the MPC cost of mpc_golden and mpc_exact (the fixed-point and RTL allocators have the
+// one of mpc_config.hpp compiled in).
 std::unique_ptr<Allocator> make_allocator_with(const std::string& name, const VehicleParams& vp,
-                                               const PsoConfig& pso);
+                                               const PsoConfig& pso, const MpcConfig& mc = {});
 
 #ifdef TVA_HAVE_RTL
 // "mpc_rtl" at any of the board's baud rates, with line faults in either direction.
@@ -56,7 +58,7 @@ struct RunResult {
 // One closed-loop run. Steering compensation is on except for "none" (see LoopOptions).
 RunResult run_one(const Scenario& sc, const std::string& allocator, const PsoConfig& pso = {},
                   const ControlParams& cp = {}, bool record_requests = false,
-                  const std::function<void(int, int)>& progress = {});
+                  const std::function<void(int, int)>& progress = {}, const MpcConfig& mc = {});
 
 // The same closed loop on an allocator the caller owns (to read its state afterwards).
 RunResult run_with(const Scenario& sc, Allocator& alloc, const ControlParams& cp = {},

@@ -38,6 +38,32 @@ inline PsoConfig pso_from(const Parser& p) {
   return c;
 }
 
+// The MPC cost's weights of mpc_golden and mpc_exact (defaults: eq. (25), mpc_config.hpp).
+inline void add_weight_options(Parser& p) {
+  p.option("q", "Q", "MPC weight q of the Mz tracking, eq. (17) (mpc_golden, mpc_exact)");
+  p.option("r0", "R", "MPC weight r0 of the torque energy, eq. (19)");
+  p.option("s0", "S", "MPC weight s0 of the torque rate, eq. (20)");
+  p.option("p-scale", "F", "scale on the terminal weights P_front, P_rear of eq. (21)");
+  p.option("w-slip", "W", "MPC weight of the slip penalty, eq. (18)");
+}
+
+inline bool has_weight_options(const Parser& p) {
+  return p.has("q") || p.has("r0") || p.has("s0") || p.has("p-scale") || p.has("w-slip");
+}
+
+inline MpcConfig mpc_from(const Parser& p) {
+  MpcConfig c{};
+  if (auto v = p.num("q", 0.0, 1e12)) c.w.q = *v;
+  if (auto v = p.num("r0", 1e-9, 1e12)) c.w.r0 = *v;  // r0 > 0 keeps the cost strictly convex
+  if (auto v = p.num("s0", 0.0, 1e12)) c.w.s0 = *v;
+  if (auto v = p.num("p-scale", 0.0, 1e6)) {
+    c.w.p_front *= *v;
+    c.w.p_rear *= *v;
+  }
+  if (auto v = p.num("w-slip", 0.0, 1e12)) c.w.w_slip = *v;
+  return c;
+}
+
 // Overrides of the controller gains (defaults in golden/control/control_params.hpp).
 inline void add_control_options(Parser& p) {
   p.option("preview-time", "S", "driver preview time t_p [s]");

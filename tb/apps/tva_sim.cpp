@@ -42,6 +42,7 @@ int run(int argc, char** argv) {
            "tva_pty_serve, on a serial device)");
   p.option("fst", "OUT.fst", "with mpc_rtl_core or mpc_rtl: write an FST trace of every clock (GTKWave)");
   cli::add_pso_options(p);
+  cli::add_weight_options(p);
   cli::add_control_options(p);
   p.option("trace", "OUT.csv", "write the per-period trace");
   p.option("requests", "OUT.csv", "write every AllocRequest (golden/alloc/request_io.hpp format)");
@@ -80,6 +81,12 @@ int run(int argc, char** argv) {
   }
   const std::string alloc = p.str("allocator").value_or("mpc_golden");
   const PsoConfig pso = cli::pso_from(p);
+  const MpcConfig mpc = cli::mpc_from(p);
+  if (cli::has_weight_options(p) && alloc != "mpc_golden" && alloc != "mpc_exact") {
+    throw std::runtime_error("--q, --r0, --s0, --p-scale and --w-slip need --allocator mpc_golden or "
+                             "mpc_exact (the fixed-point and RTL allocators have the weights of "
+                             "golden/alloc/mpc_config.hpp compiled in)");
+  }
   const bool quiet = p.has("quiet");
   const std::string label = sc.name + "/" + alloc;
   const auto progress = [&](int k, int n) {
@@ -103,7 +110,7 @@ int run(int argc, char** argv) {
   }
 #endif
   const RunResult r = owned ? run_with(sc, *owned, cli::control_from(p), p.has("requests"), progress)
-                            : run_one(sc, alloc, pso, cli::control_from(p), p.has("requests"), progress);
+                            : run_one(sc, alloc, pso, cli::control_from(p), p.has("requests"), progress, mpc);
   const Metrics& m = r.metrics;
   std::printf("scenario %s: mu %.2f, %.0f km/h, grade %.1f %% from %.0f m, %.1f s\n",
               sc.name.c_str(), sc.mu, sc.speed_kmh, 100 * sc.grade, sc.slope_start_x,

@@ -1,0 +1,24 @@
+# tests/campaign: scripts/campaign/tva_campaign.py on small campaigns of tva_sim runs. Label
+# campaign: expansion, the local pool, resuming, failures, merge. Label slurm: a one-node Slurm
+# cluster brought up on this machine (scripts/campaign/slurm_local.sh, under the build folder) and
+# the same campaign through the Slurm and the local backends, result files compared byte for byte.
+if(NOT TARGET tva_sim)
+  message(STATUS "tests/campaign: no tva_sim in this configuration; the campaign tests are left out")
+  return()
+endif()
+find_program(TVA_CAMPAIGN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT TVA_CAMPAIGN_PYTHON)
+  message(STATUS "tests/campaign: /usr/bin/python3 not found; the campaign tests are left out")
+  return()
+endif()
+foreach(_mode local slurm)
+  set(_label ${_mode})
+  if(_mode STREQUAL "local")
+    set(_label campaign)
+  endif()
+  add_test(NAME campaign_${_mode}
+    COMMAND ${TVA_CAMPAIGN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
+            --build ${CMAKE_BINARY_DIR} --mode ${_mode})
+  set_tests_properties(campaign_${_mode} PROPERTIES LABELS ${_label} TIMEOUT 300)
+endforeach()
+set_tests_properties(campaign_slurm PROPERTIES RESOURCE_LOCK slurm_cluster DEPENDS campaign_local)

@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+"""Checks of scripts/campaign/tva_campaign.py on small campaigns of tva_sim runs.
+
+  --mode local   expansion (cross products, seeded samples, ids), the local pool (results, a
+                 failing run retried and reported, exit status), resuming (finished runs are not
+                 run again), merge.
+  --mode slurm   a one-node Slurm cluster on this machine (scripts/campaign/slurm_local.sh,
+                 under the build folder), the same campaign through the Slurm backend and the
+                 local one: identical result files. The cluster is stopped whatever happens.
+"""
+import argparse
+import filecmp
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+TOOL = ROOT / "scripts" / "campaign" / "tva_campaign.py"
+SLURM = ROOT / "scripts" / "campaign" / "slurm_local.sh"
+
+CAMPAIGN = """
+[campaign]
+name = "check"
+seed = 7
+
+[[block]]
+scenario = ["dlc_mu0.3_60kmh", "dlc_mu0.8_80kmh"]
+allocator = ["none", "sca"]
+duration = 0.5
+
+[[block]]
+scenario = "dlc_mu0.3_60kmh"
+allocator = "mpc_golden"
+duration = 0.3
+[block.sample]
+n = 2
+q = { lo = 4275.0, hi = 17100.0 }
+w_slip = { lo = 1e5, hi = 1e7, log = true }
+"""
+BROKEN = """
+[[block]]
+scenario = "no_such_scenario"
+allocator = "sca"
+duration = 0.5
+"""
+
+
+def check(cond, what):
+    if not cond:
+        print("FAIL:", what)
+        sys.exit(1)
+    print("ok:", what)
+
+
+def tool(*args, env=None):
+    return subprocess.run([sys.executable, str(TOOL), *map(str, args)], capture_output=True, text=True,
+                          env=env)
+
+
+def results(out):
+    return sorted((out / "runs").glob("*.json"))
+
+
+def local(build, work):
+    camp = work / "c.toml"
+    camp.write_text(CAMPAIGN)
+    e1, e2 = tool("expand", camp), tool("expand", camp)
+    check(e1.returncode == 0, "expand runs")
+    runs = [json.loads(x) for x in e1.stdout.splitlines()]
+    check(e1.stdout == e2.stdout, "expansion is deterministic (seeded samples)")
+    check(len(runs) == 4 + 2, "4 cross-product runs + 2 sampled sets")
+    sets = [r["params"] for r in runs if "set" in r["params"]]
+    check(sorted(s["set"] for s in sets) == [0, 1] and all(4275 <= s["q"] <= 17100 for s in sets)
+          and all(1e5 <= s["w_slip"] <= 1e7 for s in sets), "sampled sets inside their ranges")
+    check(len({r["id"] for r in runs}) == len(runs), "run ids distinct")
+
+    out = work / "local"
+    p = tool("run", camp, "--out", out, "--build", build, "--workers", 2, "--quiet")
+    check(p.returncode == 0, f"local run succeeds ({p.stderr.strip()})")
+    files = results(out)
+    check(len(files) == 6, "one result file per run")
+    r0 = json.loads(files[0].read_text())
+    check({"id", "params", "result"} <= set(r0) and "J1e" in r0["result"] and "wall_s" not in r0["result"],
+          "result files hold the parameters and the metrics, not the wall time")
+    stamp = {f.name: f.stat().st_mtime_ns for f in files}
+    p = tool("run", camp, "--out", out, "--build", build, "--workers", 2, "--quiet")
+    check(p.returncode == 0 and {f.name: f.stat().st_mtime_ns for f in results(out)} == stamp,
+          "a second run resumes: finished runs are not run again")
+    summary = json.loads((out / "summary.json").read_text())
+    check(summary["results"] == 6 and summary["failed"] == 0, "merge: summary.json counts the results")
+    check(len((out / "summary.csv").read_text().splitlines()) == 7, "merge: summary.csv, one line per run")
+
+    bad = work / "bad.toml"
+    bad.write_text(BROKEN)
+    p = tool("run", bad, "--out", work / "bad", "--build", build, "--retries", 1, "--quiet")
+    failed = list((work / "bad" / "failed").glob("*.txt"))
+    check(p.returncode == 1 and len(failed) == 1, "a failing run is reported, the exit status is 1")
+    text = failed[0].read_text()
+    check("attempts: 2" in text and "no_such_scenario" in text, "the failure names its command, attempts, error")
+    p = tool("run", work / "missing.toml", "--out", work / "x", "--build", build)
+    check(p.returncode == 2 and "no campaign file" in p.stderr, "a missing campaign file is a clear error")
+    return 0
+
+
+def slurm(build, work):
+    for prog in ("slurmctld", "slurmd", "munged", "sbatch"):
+        check(shutil.which(prog) is not None, f"{prog} installed (scripts/setup.sh)")
+    camp = work / "c.toml"
+    camp.write_text(CAMPAIGN)
+    cluster = Path(build) / "slurm_cluster"
+    env = dict(os.environ)
+    try:
+        p = subprocess.run([str(SLURM), "start", str(cluster)], capture_output=True, text=True)
+        check(p.returncode == 0, f"one-node cluster starts ({p.stderr.strip()[-400:]})")
+        env["SLURM_CONF"] = str(cluster / "slurm.conf")
+        ps = tool("run", camp, "--out", work / "slurm", "--build", build, "--backend", "slurm",
+                  "--chunk-size", 2, "--poll", 0.5, "--quiet", env=env)
+        check(ps.returncode == 0, f"Slurm backend run succeeds ({ps.stderr.strip()[-400:]})")
+        pl = tool("run", camp, "--out", work / "local", "--build", build, "--workers", 2, "--quiet")
+        check(pl.returncode == 0, "local backend run succeeds")
+        a, b = results(work / "slurm"), results(work / "local")
+        check(len(a) == 6 and [f.name for f in a] == [f.name for f in b], "the same runs from both backends")
+        check(all(filecmp.cmp(x, y, shallow=False) for x, y in zip(a, b)),
+              "identical result files from the Slurm and the local backend")
+        t = json.loads((work / "slurm" / "timing" / a[0].name).read_text())
+        check(t["backend"] == "slurm", "the Slurm runs ran in array tasks")
+    finally:
+        subprocess.run([str(SLURM), "stop", str(cluster)], capture_output=True)
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--build", required=True)
+    ap.add_argument("--mode", choices=["local", "slurm"], required=True)
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory(dir=a.build, prefix="campaign_test_") as d:
+        return (local if a.mode == "local" else slurm)(Path(a.build).resolve(), Path(d))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
