@@ -5,11 +5,13 @@
 # under build/report/ (report.md, report.json, bench_*.json, PNG plots), the Yosys synthesis
 # table (about 5 minutes, in the background; TVA_SYNTH=0 leaves it out) and the comparison with
 # the paper, then the word-length sweep of the fixed-point allocator (a few minutes; TVA_SWEEP=0
-# leaves it out). TVA_QUARTUS_PROJECT=<dir> adds a compiled Quartus project's figures.
+# leaves it out), and the paper's Table 2 as a campaign of 404 closed-loop runs over 50 random
+# weight sets (scripts/campaign/table2.toml, about 3 minutes on 2 cores; TVA_TABLE2=0 leaves it
+# out). TVA_QUARTUS_PROJECT=<dir> adds a compiled Quartus project's figures.
 #   scripts/run.sh [--help] [extra arguments passed to tva_report]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-case "${1:-}" in -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 source "$ROOT/scripts/common.sh"
 
 bash "$ROOT/scripts/setup.sh"
@@ -77,5 +79,11 @@ if [ "${TVA_SWEEP:-1}" != 0 ]; then
   "$ROOT/build/hls/alloc/tools/tva_wordlength_sweep" --out "$OUT/sweep"
   /usr/bin/python3 "$ROOT/hls/alloc/tools/plot_sweep.py" --dir "$OUT/sweep"
   /usr/bin/python3 "$ROOT/scripts/merge_sweep.py" --report "$OUT"
+fi
+if [ "${TVA_TABLE2:-1}" != 0 ]; then
+  /usr/bin/python3 "$ROOT/scripts/campaign/tva_campaign.py" run "$ROOT/scripts/campaign/table2.toml" \
+    --out "$OUT/table2" --build "$ROOT/build"
+  /usr/bin/python3 "$ROOT/scripts/campaign/table2.py" "$ROOT/scripts/campaign/table2.toml" \
+    --out "$OUT/table2" --report "$OUT"
 fi
 echo "report: $OUT/report.md"

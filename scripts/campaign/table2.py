@@ -55,7 +55,8 @@ def table2(results: list[dict]) -> dict:
             entry["completed"][a] = sum(bool(x["completed"]) for x in runs)
             entry["yaw_stable"][a] = sum(bool(x["yaw_stable"]) for x in runs)
             key = "improvement_pct" if a == "mpc_golden" else f"improvement_pct_{a}"
-            entry[key] = {k: 100.0 * (sca[k] - st[f"{k}_mean"]) / sca[k] for k in INDICES}
+            entry[key] = {k: (100.0 * (sca[k] - st[f"{k}_mean"]) / sca[k] if sca[k] else None)
+                          for k in INDICES}
         entry["paper_improvement_pct"] = PAPER_PCT
         out[name] = entry
     return out
@@ -67,7 +68,7 @@ def markdown(t: dict) -> str:
           " scripts/campaign/table2.toml). Improvement = 100 (sca - mean) / sca; the paper's Table 2:"
           " 47 / 41 / 86 %.", ""]
     for name, e in t.items():
-        md += [f"## {name} ({e['sets']} sets)", "",
+        md += [f"### {name} ({e['sets']} sets)", "",
                "| | J1e | J2e | J3e |", "|---|---|---|---|",
                "| sca | " + " | ".join(f"{e['sca'][k]:.4g}" for k in INDICES) + " |"]
         for a in MPC:
@@ -79,7 +80,7 @@ def markdown(t: dict) -> str:
                       " | ".join(f"{100 * e[a][f'{k}_beats_sca_share']:.0f} %" for k in INDICES) + " |")
             key = "improvement_pct" if a == "mpc_golden" else f"improvement_pct_{a}"
             md.append(f"| {a} improvement of the mean | " +
-                      " | ".join(f"{e[key][k]:.1f} %" for k in INDICES) + " |")
+                      " | ".join("-" if e[key][k] is None else f"{e[key][k]:.1f} %" for k in INDICES) + " |")
         md.append("| paper (Table 2) | 47 % | 41 % | 86 % |")
         md += ["", "completed: " + ", ".join(f"{a} {v}" for a, v in e["completed"].items()) +
                "; yaw stable: " + ", ".join(f"{a} {v}" for a, v in e["yaw_stable"].items()), ""]
@@ -120,6 +121,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("campaign")
     ap.add_argument("--out", required=True, help="the campaign's result folder")
+    ap.add_argument("--report", metavar="DIR",
+                    help="also put the table into DIR/report.json (\"table2\") and report.md")
     a = ap.parse_args(argv)
     try:
         runs = tva_campaign.expand(tva_campaign.load_campaign(Path(a.campaign)))
@@ -136,6 +139,22 @@ def main(argv=None) -> int:
     (out / "table2.json").write_text(json.dumps(t, indent=1) + "\n")
     (out / "table2.md").write_text(markdown(t))
     plotted = plot(t, results, out / "table2.png")
+    if a.report:
+        sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+        from report_sections import Report
+        rep = Report(a.report)
+        rep.json["table2"] = t
+        body = markdown(t).split("\n", 1)[1].strip()
+        lines = [body, ""]
+        if plotted:
+            rel = Path(out / "table2.png").resolve()
+            try:
+                rel = rel.relative_to(Path(a.report).resolve())
+            except ValueError:
+                pass
+            lines.append(f"![Table 2 per weight set]({rel})")
+        rep.set_section("## Table 2 over 50 random weight sets", lines)
+        rep.save()
     sys.stderr.write(f"table2: {', '.join(t)} into {out}/table2.json, table2.md"
                      f"{', table2.png' if plotted else ' (no matplotlib: no plot)'}\n")
     return 0

@@ -205,16 +205,18 @@ class Progress:
 
     def show(self, done: int, failed: int, force: bool = False) -> None:
         now = time.monotonic()
-        if self.quiet or (not force and now - self.last < 1.0):
+        tty = sys.stderr.isatty()  # a terminal: one line redrawn every second; a log: every 10 s
+        if self.quiet or (not force and now - self.last < (1.0 if tty else 10.0)):
             return
         self.last = now
         new = done - self.done0
         rate = new / (now - self.t0) if now > self.t0 else 0.0
         left = self.total - done - failed
         eta = f"{left / rate:.0f} s" if rate > 0 else "?"
-        sys.stderr.write(f"\r[campaign] {done}/{self.total} done, {failed} failed, "
-                         f"{rate:.2f} runs/s, ETA {eta}   ")
-        if force:
+        lead, pad = ("\r", "   ") if tty else ("", "")
+        sys.stderr.write(f"{lead}[campaign] {done}/{self.total} done, {failed} failed, "
+                         f"{rate:.2f} runs/s, ETA {eta}{pad}")
+        if force or not tty:
             sys.stderr.write("\n")
         sys.stderr.flush()
 

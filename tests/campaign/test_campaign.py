@@ -30,12 +30,12 @@ seed = 7
 [[block]]
 scenario = ["dlc_mu0.3_60kmh", "dlc_mu0.8_80kmh"]
 allocator = ["none", "sca"]
-duration = 0.5
+duration = 5.0
 
 [[block]]
 scenario = "dlc_mu0.3_60kmh"
 allocator = "mpc_golden"
-duration = 0.3
+duration = 5.0
 [block.sample]
 n = 2
 q = { lo = 4275.0, hi = 17100.0 }
@@ -93,6 +93,20 @@ def local(build, work):
     summary = json.loads((out / "summary.json").read_text())
     check(summary["results"] == 6 and summary["failed"] == 0, "merge: summary.json counts the results")
     check(len((out / "summary.csv").read_text().splitlines()) == 7, "merge: summary.csv, one line per run")
+
+    t2 = subprocess.run([sys.executable, str(ROOT / "scripts" / "campaign" / "table2.py"), str(camp),
+                         "--out", str(out)], capture_output=True, text=True)
+    check(t2.returncode == 0, f"table2.py on the campaign ({t2.stderr.strip()})")
+    t = json.loads((out / "table2.json").read_text())["dlc_mu0.3_60kmh"]
+    mpc = [json.loads(f.read_text()) for f in results(out)]
+    mpc = [r["result"]["J3e"] for r in mpc if r["params"]["allocator"] == "mpc_golden"]
+    sca = [json.loads(f.read_text()) for f in results(out)]
+    sca = [r["result"]["J3e"] for r in sca if r["params"]["allocator"] == "sca"
+           and r["params"]["scenario"] == "dlc_mu0.3_60kmh"][0]
+    mean = sum(mpc) / len(mpc)
+    check(t["sets"] == 2 and abs(t["mpc_golden"]["J3e_mean"] - mean) <= 1e-9 * mean
+          and abs(t["improvement_pct"]["J3e"] - 100 * (sca - mean) / sca) <= 1e-9,
+          "table2: the sets' mean and its improvement over sca from the result files")
 
     bad = work / "bad.toml"
     bad.write_text(BROKEN)
