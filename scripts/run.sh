@@ -7,11 +7,14 @@
 # the paper, then the word-length sweep of the fixed-point allocator (a few minutes; TVA_SWEEP=0
 # leaves it out), and the paper's Table 2 as a campaign of 404 closed-loop runs over 50 random
 # weight sets (scripts/campaign/table2.toml, about 3 minutes on 2 cores; TVA_TABLE2=0 leaves it
-# out). TVA_QUARTUS_PROJECT=<dir> adds a compiled Quartus project's figures.
+# out), the robustness map, 567 runs (robustness.toml, about 2 minutes; TVA_ROBUSTNESS=0), and
+# the campaign runner's throughput, local and on a one-node Slurm cluster (under a minute;
+# TVA_CAMPAIGN_BENCH=0).
+# TVA_QUARTUS_PROJECT=<dir> adds a compiled Quartus project's figures.
 #   scripts/run.sh [--help] [extra arguments passed to tva_report]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-case "${1:-}" in -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 source "$ROOT/scripts/common.sh"
 
 bash "$ROOT/scripts/setup.sh"
@@ -82,8 +85,18 @@ if [ "${TVA_SWEEP:-1}" != 0 ]; then
 fi
 if [ "${TVA_TABLE2:-1}" != 0 ]; then
   /usr/bin/python3 "$ROOT/scripts/campaign/tva_campaign.py" run "$ROOT/scripts/campaign/table2.toml" \
-    --out "$OUT/table2" --build "$ROOT/build"
+    --out "$OUT/table2" --build "$ROOT/build" --fresh
   /usr/bin/python3 "$ROOT/scripts/campaign/table2.py" "$ROOT/scripts/campaign/table2.toml" \
     --out "$OUT/table2" --report "$OUT"
+fi
+if [ "${TVA_ROBUSTNESS:-1}" != 0 ]; then
+  /usr/bin/python3 "$ROOT/scripts/campaign/tva_campaign.py" run "$ROOT/scripts/campaign/robustness.toml" \
+    --out "$OUT/robustness" --build "$ROOT/build" --fresh
+  /usr/bin/python3 "$ROOT/scripts/campaign/robustness.py" "$ROOT/scripts/campaign/robustness.toml" \
+    --out "$OUT/robustness" --report "$OUT"
+fi
+if [ "${TVA_CAMPAIGN_BENCH:-1}" != 0 ]; then
+  /usr/bin/python3 "$ROOT/scripts/campaign/bench_campaign.py" --build "$ROOT/build" \
+    --work "$ROOT/build/campaigns/bench" --report "$OUT" > /dev/null
 fi
 echo "report: $OUT/report.md"

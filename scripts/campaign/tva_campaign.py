@@ -42,6 +42,7 @@ import math
 import os
 import random
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -378,6 +379,7 @@ def main(argv: list[str] | None = None) -> int:
                          "--sbatch-arg=--account=proj --sbatch-arg=--time=00:30:00")
     pr.add_argument("--poll", type=float, default=2.0, help="slurm: seconds between squeue polls")
     pr.add_argument("--quiet", action="store_true", help="no progress line")
+    pr.add_argument("--fresh", action="store_true", help="drop the results in --out and run everything")
     pm = sub.add_parser("merge", help="summary.csv and summary.json of the results so far")
     common(pm)
     pw = sub.add_parser("worker", help=argparse.SUPPRESS)
@@ -405,6 +407,16 @@ def main(argv: list[str] | None = None) -> int:
         program = Path(a.build) / "tb" / campaign.get("campaign", {}).get("program", "tva_sim")
         if not os.access(program, os.X_OK):
             raise CampaignError(f"no program {program} (build the project first, or pass --build)")
+        # Results are resumed only from the same build of the program: its hash is kept beside them.
+        digest = hashlib.sha1(program.read_bytes()).hexdigest()
+        stamp = out / "program.sha1"
+        if a.fresh:
+            for sub in ("runs", "timing", "failed", "slurm"):
+                shutil.rmtree(out / sub, ignore_errors=True)
+        elif stamp.exists() and stamp.read_text().strip() != digest and any((out / "runs").glob("*.json")):
+            raise CampaignError(f"the results in {out} come from another build of {program.name}; "
+                                "pass --fresh to start over")
+        _write_atomic(stamp, digest + "\n")
         if a.workers < 1 or a.chunk_size < 1 or a.retries < 0:
             raise CampaignError("--workers and --chunk-size must be >= 1, --retries >= 0")
         if a.backend == "local":

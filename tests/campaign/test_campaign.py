@@ -90,6 +90,11 @@ def local(build, work):
     p = tool("run", camp, "--out", out, "--build", build, "--workers", 2, "--quiet")
     check(p.returncode == 0 and {f.name: f.stat().st_mtime_ns for f in results(out)} == stamp,
           "a second run resumes: finished runs are not run again")
+    (out / "program.sha1").write_text("0" * 40 + "\n")
+    p = tool("run", camp, "--out", out, "--build", build, "--quiet")
+    check(p.returncode == 2 and "another build" in p.stderr, "results of another build are not resumed")
+    p = tool("run", camp, "--out", out, "--build", build, "--workers", 2, "--quiet", "--fresh")
+    check(p.returncode == 0 and len(results(out)) == 6, "--fresh starts over")
     summary = json.loads((out / "summary.json").read_text())
     check(summary["results"] == 6 and summary["failed"] == 0, "merge: summary.json counts the results")
     check(len((out / "summary.csv").read_text().splitlines()) == 7, "merge: summary.csv, one line per run")
