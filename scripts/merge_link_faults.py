@@ -5,10 +5,15 @@ budget (plot_link.png: request, solve, response against the 10 ms control period
 from report.json "link".
 
 Usage: merge_link_faults.py --report DIR FILE...
+
+A FILE is tva_link_faults' --json output, or a result file of the campaign runner
+(scripts/campaign/link_faults.toml: {"id", "params", "result"}, its wall time beside it in
+timing/<id>.json).
 """
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from report_sections import Report
 
@@ -71,7 +76,13 @@ def main(argv=None):
         parts = []
         for p in args.parts:
             with open(p) as f:
-                parts.append(json.load(f))
+                part = json.load(f)
+            if "result" in part and "params" in part:  # a campaign result file
+                timing = Path(p).resolve().parent.parent / "timing" / Path(p).name
+                part = dict(part["result"])
+                if timing.exists():
+                    part["wall_s"] = json.loads(timing.read_text())["wall_s"]
+            parts.append(part)
     except (OSError, ValueError) as e:
         print(f"merge_link_faults.py: {e}", file=sys.stderr)
         return 1

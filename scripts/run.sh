@@ -42,23 +42,15 @@ fi
 # RTL cycles per solve against the model and the paper, and Verilator's speed.
 "$ROOT/build/tb/bench/tva_bench_rtl" --json "$OUT/bench_rtl.json"
 /usr/bin/python3 "$ROOT/scripts/merge_rtl_bench.py" --report "$OUT"
-# The fault campaign on the board top (1e6 random bytes, 1e5 corrupted frames in two halves),
-# three processes in parallel; TVA_LINK_FAULTS=0 leaves it out.
+# The fault campaign on the board top (1e6 random bytes, 1e5 corrupted frames in two halves), a
+# campaign of three runs on the local pool (scripts/campaign/link_faults.toml);
+# TVA_LINK_FAULTS=0 leaves it out.
 if [ "${TVA_LINK_FAULTS:-1}" != 0 ]; then
-  F="$ROOT/build/tb/bench/tva_link_faults"
-  "$F" --random-bytes 1000000 --frames 0 --seed 1 --quiet --json "$OUT/link_faults_a.json" > /dev/null &
-  PA=$!
-  "$F" --random-bytes 0 --frames 50000 --seed 2 --quiet --json "$OUT/link_faults_b.json" > /dev/null &
-  PB=$!
-  "$F" --random-bytes 0 --frames 50000 --seed 3 --quiet --json "$OUT/link_faults_c.json" > /dev/null &
-  PC=$!
-  echo "link fault campaign running (three processes, about 10 minutes on 2 cores)" >&2
+  echo "link fault campaign running (three runs, about 6 minutes on 2 cores)" >&2
   FAIL=0
-  wait $PA || FAIL=1
-  wait $PB || FAIL=1
-  wait $PC || FAIL=1
-  /usr/bin/python3 "$ROOT/scripts/merge_link_faults.py" --report "$OUT" \
-    "$OUT/link_faults_a.json" "$OUT/link_faults_b.json" "$OUT/link_faults_c.json" || FAIL=1
+  /usr/bin/python3 "$ROOT/scripts/campaign/tva_campaign.py" run "$ROOT/scripts/campaign/link_faults.toml" \
+    --out "$OUT/link_faults" --build "$ROOT/build" --fresh --retries 0 || FAIL=1
+  /usr/bin/python3 "$ROOT/scripts/merge_link_faults.py" --report "$OUT" "$OUT"/link_faults/runs/*.json || FAIL=1
   [ "$FAIL" = 0 ] || echo "run.sh: the link fault campaign FAILED (report.json link_faults)" >&2
 fi
 # The synthesis table, the Quartus figures if a compiled project is given, and the comparison
