@@ -21,4 +21,5 @@ foreach(_mode local slurm)
             --build ${CMAKE_BINARY_DIR} --mode ${_mode})
   set_tests_properties(campaign_${_mode} PROPERTIES LABELS ${_label} TIMEOUT 300)
 endforeach()
-set_tests_properties(campaign_slurm PROPERTIES RESOURCE_LOCK slurm_cluster DEPENDS campaign_local)
+set_tests_properties(campaign_slurm PROPERTIES RESOURCE_LOCK slurm_cluster DEPENDS campaign_local
+                     SKIP_RETURN_CODE 77)

@@ -126,6 +126,11 @@ def local(build, work):
 
 
 def slurm(build, work):
+    if os.geteuid() != 0:
+        # The one-node cluster's daemons run as root (SlurmUser=root, munged forced); CI runs as
+        # root and runs this test. Anywhere else it says so and counts as skipped.
+        print("SKIP: the one-node Slurm cluster needs root (the daemons run as root); not run")
+        return 77
     for prog in ("slurmctld", "slurmd", "munged", "sbatch"):
         check(shutil.which(prog) is not None, f"{prog} installed (scripts/setup.sh)")
     camp = work / "c.toml"
