@@ -31,8 +31,9 @@
 // quantised penalty is a staircase along the penalised wheel's torque, and the swarm's plans
 // step along it from period to period. mpc_csim's J3e on dlc_mu0.3_60kmh_grip (golden 1.44e6,
 // exact 1.41e6) at slip_frac 14 / 16 / 17 / 18 / 20: 1.44e7 / 7.2e6 / 4.5e6 / 3.4e6 / 2.0e6; on
-// the paper's dlc_mu0.3_60kmh 7.51e5 at every one of them. 18 is the widest that keeps the core
-// inside its LUT budget with the 23-bit squarers of the dead zone (97.8 % of 20,000 LUT6);
+// the paper's dlc_mu0.3_60kmh 7.51e5 at every one of them. 18 stays: the core fits its LUT budget
+// with the dead zone's 23-bit squarers at 97.8 % of 20,000 LUT6 (442 to spare), and a wider state
+// widens those squarers and the dead zone's sums (19 and 20 bits are not synthesised here);
 // "smallest" in the sweep counts the slip state's bits first, then 18-bit multiplier operands:
 // a coefficient of 14 bits costs the same 18x18 block as one of 18, so 18 is kept (lower p99).
 // x(k+j) and Mz(k+j) themselves are exact (response form below).
