@@ -38,3 +38,19 @@ class Report:
             f.write("\n")
         with open(self.md_path, "w") as f:
             f.write(self.md)
+
+
+def add_to_report(directory, key, value, mark, lines, image=None, alt=""):
+    """report.json[key] = value and the section `mark` of report.md = `lines`, with `image` (a
+    path, shown relative to the report folder when inside it) below them."""
+    rep = Report(directory)
+    rep.json[key] = value
+    lines = list(lines)
+    if image is not None:
+        img = os.path.abspath(image)
+        root = os.path.abspath(directory)
+        rel = os.path.relpath(img, root) if img.startswith(root + os.sep) else img
+        lines += ["", f"![{alt}]({rel})"]
+    rep.set_section(mark, lines)
+    rep.save()
+

@@ -40,7 +40,11 @@ double peak_slip(const VehicleParams& vp, double mu, int wheel) {
 }
 
 double road_traction_limit(const TraceRow& r, double mu, const VehicleParams& vp) {
-  const TyreParams front = make_tyre(vp, true), rear = make_tyre(vp, false);
+  return road_traction_limit(r, mu, vp, make_tyre(vp, true), make_tyre(vp, false));
+}
+
+double road_traction_limit(const TraceRow& r, double mu, const VehicleParams& vp,
+                           const TyreParams& front, const TyreParams& rear) {
   double sum = 0.0;
   for (int i = 0; i < kWheels; ++i) sum += tyre_peak_fx(i < 2 ? front : rear, mu, r.fz[i], r.alpha[i]);
   return vp.r_e * sum;
@@ -87,9 +91,10 @@ Metrics compute_metrics(const std::vector<TraceRow>& trace, const Wheels& tc_ini
   int lane_left = 0;  // first lane section whose lines the CG crossed
   for (int i = 0; i < kWheels; ++i) m.kappa_peak[i] = peak_slip(vp, sc.mu, i);
   Wheels t_prev = tc_initial;
+  const TyreParams tyre_front = make_tyre(vp, true), tyre_rear = make_tyre(vp, false);
   for (const TraceRow& r : trace) {
     if (slip_penalty_active(r, t_prev, sc.mu, vp)) ++m.slip_penalty_active_steps;
-    if (r.tt > road_traction_limit(r, sc.mu, vp)) {
+    if (r.tt > road_traction_limit(r, sc.mu, vp, tyre_front, tyre_rear)) {
       if (m.demand_beyond_road_steps++ == 0) m.demand_beyond_road_first_s = r.t;
     }
     t_prev = r.tc;

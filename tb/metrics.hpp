@@ -50,6 +50,9 @@ bool slip_penalty_active(const TraceRow& r, const Wheels& t_prev, double mu,
 // the excess spins wheels up. (The slip angles are the period's own: less lateral grip asked
 // would leave more for traction. The wheels' inertia and the resistances are left out.)
 double road_traction_limit(const TraceRow& r, double mu, const VehicleParams& vp);
+// The same with the axles' tyres given (make_tyre of vp), for a loop over a whole trace.
+double road_traction_limit(const TraceRow& r, double mu, const VehicleParams& vp,
+                           const TyreParams& front, const TyreParams& rear);
 
 struct Metrics {
   double j1e = 0, j2e = 0, j3e = 0;

@@ -86,9 +86,7 @@ def main(argv=None) -> int:
     (work / "campaign_bench.json").write_text(json.dumps(out, indent=1) + "\n")
     if a.report:
         sys.path.insert(0, str(HERE.parent))
-        from report_sections import Report
-        rep = Report(a.report)
-        rep.json["campaign"] = out
+        from report_sections import add_to_report
         lines = [f"The campaign runner on {n} closed-loop runs ({out['campaign']}), this machine "
                  f"({cores} cores). Timings vary with the machine's load.", "",
                  "| figure | value |", "|---|---|",
@@ -102,8 +100,7 @@ def main(argv=None) -> int:
             lines.append(f"| Slurm | {out['slurm']} |")
         for nodes, s in est.items():
             lines.append(f"| robustness map ({len(rmap)} runs, chunks of 8) on {nodes} node(s) of {cores} cores, estimated | {s:.0f} s |")
-        rep.set_section("## Campaign throughput", lines)
-        rep.save()
+        add_to_report(a.report, "campaign", out, "## Campaign throughput", lines)
     print(json.dumps(out))
     return 0
 

@@ -130,9 +130,7 @@ def main(argv=None) -> int:
     plotted = plot(by, out / "robustness.png")
     if a.report:
         sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-        from report_sections import Report
-        rep = Report(a.report)
-        rep.json["robustness"] = summary
+        from report_sections import add_to_report
         lines = [f"{summary['runs']} runs over {summary['conditions']} conditions (scripts/campaign/"
                  "robustness.toml: mu 0.2-1.0, 40-100 km/h, the pedal at 1/3, 2/3 and 1 of mu M g Re"
                  " from X = 60 to 200 m, flat road).", "",
@@ -143,16 +141,9 @@ def main(argv=None) -> int:
             lines.append(f"| {al} | {s['runs']} | {s['completed']} | {s['yaw_stable']} | {s['spun']} | {s['aborted']} |")
         lines += ["", f"Conditions where mpc_golden stays yaw-stable and sca does not: "
                   f"{summary['mpc_holds_sca_fails']}; the reverse: {summary['sca_holds_mpc_fails']}; "
-                  f"mpc_golden spins no wheel where sca does: {summary['mpc_no_spin_sca_spins']}.", ""]
-        if plotted:
-            rel = (out / "robustness.png").resolve()
-            try:
-                rel = rel.relative_to(Path(a.report).resolve())
-            except ValueError:
-                pass
-            lines.append(f"![robustness map]({rel})")
-        rep.set_section("## Robustness map", lines)
-        rep.save()
+                  f"mpc_golden spins no wheel where sca does: {summary['mpc_no_spin_sca_spins']}."]
+        add_to_report(a.report, "robustness", summary, "## Robustness map", lines,
+                      image=out / "robustness.png" if plotted else None, alt="robustness map")
     sys.stderr.write(f"robustness: {summary['runs']} runs into {out}/robustness.json"
                      f"{', robustness.png' if plotted else ''}\n")
     return 0

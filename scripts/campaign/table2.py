@@ -141,20 +141,10 @@ def main(argv=None) -> int:
     plotted = plot(t, results, out / "table2.png")
     if a.report:
         sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-        from report_sections import Report
-        rep = Report(a.report)
-        rep.json["table2"] = t
-        body = markdown(t).split("\n", 1)[1].strip()
-        lines = [body, ""]
-        if plotted:
-            rel = Path(out / "table2.png").resolve()
-            try:
-                rel = rel.relative_to(Path(a.report).resolve())
-            except ValueError:
-                pass
-            lines.append(f"![Table 2 per weight set]({rel})")
-        rep.set_section("## Table 2 over 50 random weight sets", lines)
-        rep.save()
+        from report_sections import add_to_report
+        add_to_report(a.report, "table2", t, "## Table 2 over 50 random weight sets",
+                      [markdown(t).split("\n", 1)[1].strip()],
+                      image=out / "table2.png" if plotted else None, alt="Table 2 per weight set")
     sys.stderr.write(f"table2: {', '.join(t)} into {out}/table2.json, table2.md"
                      f"{', table2.png' if plotted else ' (no matplotlib: no plot)'}\n")
     return 0

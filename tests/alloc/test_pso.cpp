@@ -359,6 +359,15 @@ struct SpecPso {
       if (fb[q] < fg) fg = fb[q], g = q;
     std::vector<double> trace{fg};
     std::array<double, 9> G = Xb[g];
+    // After every iteration: personal bests, then the global best, traced.
+    auto bests = [&] {
+      for (int q = 0; q < P; ++q)
+        if (f[q] < fb[q]) fb[q] = f[q], Xb[q] = X[q], Ub[q] = U[q];
+      for (int q = 0; q < P; ++q)
+        if (fb[q] < fg) fg = fb[q], g = q;
+      G = Xb[g];
+      trace.push_back(fg);
+    };
     for (int it = 1; it <= c.iterations; ++it) {
       for (int q = 0; q < P; ++q) {
         for (int d = 0; d < 9; ++d) {
@@ -372,12 +381,7 @@ struct SpecPso {
         U[q] = repair(X[q], tt);
         f[q] = m.cost(U[q]);
       }
-      for (int q = 0; q < P; ++q)
-        if (f[q] < fb[q]) fb[q] = f[q], Xb[q] = X[q], Ub[q] = U[q];
-      for (int q = 0; q < P; ++q)
-        if (fb[q] < fg) fg = fb[q], g = q;
-      G = Xb[g];
-      trace.push_back(fg);
+      bests();
     }
     // Pattern search: moves of one step, +-delta on two of its three coordinates.
     const int pair[3][2] = {{0, 1}, {0, 2}, {1, 2}};
@@ -398,12 +402,7 @@ struct SpecPso {
         f[q] = m.cost(U[q]);
         cand = cand == 35 ? 0 : cand + 1;
       }
-      for (int q = 0; q < P; ++q)
-        if (f[q] < fb[q]) fb[q] = f[q], Xb[q] = X[q], Ub[q] = U[q];
-      for (int q = 0; q < P; ++q)
-        if (fb[q] < fg) fg = fb[q], g = q;
-      G = Xb[g];
-      trace.push_back(fg);
+      bests();
     }
     best = Ub[g];
     return trace;
