@@ -12,12 +12,22 @@ if ! /usr/bin/python3 -c 'import serial' 2>/dev/null; then
   echo "pty_board_test: /usr/bin/python3 has no serial module (scripts/setup.sh installs python3-serial)" >&2
   exit 1
 fi
+# Each board writes its pty's name to a file of its own: a second board reusing the first one's
+# file could be read before its shell truncates it (the old name, or nothing at all).
+SERVES=0
 serve() {
-  "$BUILD/tb/tva_pty_serve" > "$WORK/pty.out" 2> "$WORK/pty.err" &
+  SERVES=$((SERVES + 1))
+  local out="$WORK/pty.$SERVES.out" err="$WORK/pty.$SERVES.err"
+  "$BUILD/tb/tva_pty_serve" > "$out" 2> "$err" &
   SERVE_PID=$!
-  for _ in $(seq 100); do [ -s "$WORK/pty.out" ] && break; sleep 0.05; done
-  PTY=$(head -1 "$WORK/pty.out")
-  [ -n "$PTY" ] || { echo "tva_pty_serve printed no pty" >&2; cat "$WORK/pty.err" >&2; exit 1; }
+  # Up to 60 s: under a loaded ctest -j the Verilated board can take seconds to start.
+  for _ in $(seq 1200); do
+    grep -q . "$out" 2>/dev/null && break
+    kill -0 $SERVE_PID 2>/dev/null || break
+    sleep 0.05
+  done
+  PTY=$(head -1 "$out")
+  [ -n "$PTY" ] || { echo "tva_pty_serve printed no pty" >&2; cat "$err" >&2; exit 1; }
 }
 serve
 /usr/bin/python3 "$SRC/tests/tb/pty/pty_client.py" "$PTY"
