@@ -24,9 +24,10 @@ get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(APPEND _gen_includes ${_eigen_inc})
 list(TRANSFORM _gen_includes PREPEND "-I" OUTPUT_VARIABLE _gen_iflags)
 list(TRANSFORM _gen_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE _gen_paths)
+set(_gen_flags -std=c++20 -O1 ${_gen_iflags})
 set(_gen_cfg_exe ${CMAKE_CURRENT_BINARY_DIR}/tva_gen_rtl_cfg_configure)
 execute_process(
-  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -O1 ${_gen_iflags} ${_gen_paths} -o ${_gen_cfg_exe}
+  COMMAND ${CMAKE_CXX_COMPILER} ${_gen_flags} ${_gen_paths} -o ${_gen_cfg_exe}
   RESULT_VARIABLE _rc ERROR_VARIABLE _err)
 if(NOT _rc EQUAL 0)
   message(FATAL_ERROR "rtl: compiling the configuration generator failed:\n${_err}")
@@ -35,6 +36,13 @@ execute_process(COMMAND ${_gen_cfg_exe} ${TVA_RTL_GEN_DIR} RESULT_VARIABLE _rc E
 if(NOT _rc EQUAL 0)
   message(FATAL_ERROR "rtl: the configuration generator failed:\n${_err}")
 endif()
+# The generator's compile command as JSON, for the synthesis of word-length variants
+# (scripts/synth/synth_variant.py compiles its own generator with -DTVA_FX_SLIP_FRAC_BITS=..).
+list(JOIN _gen_flags "\", \"" _gen_flags_json)
+list(JOIN _gen_paths "\", \"" _gen_paths_json)
+file(WRITE ${TVA_RTL_GEN_DIR}/tva_gen_command.json
+     "{\"compiler\": \"${CMAKE_CXX_COMPILER}\", \"flags\": [\"${_gen_flags_json}\"], "
+     "\"sources\": [\"${_gen_paths_json}\"]}\n")
 # Re-configure when a header the generator reads changes (its sources, hls/, golden/).
 file(GLOB_RECURSE _gen_deps CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen/*
      ${CMAKE_SOURCE_DIR}/hls/*.hpp ${CMAKE_SOURCE_DIR}/golden/alloc/*.hpp

@@ -7,7 +7,7 @@ from report.json "link".
 Usage: merge_link_faults.py --report DIR FILE...
 
 A FILE is tva_link_faults' --json output, or a result file of the campaign runner
-(scripts/campaign/link_faults.toml: {"id", "params", "result"}, its wall time beside it in
+(scripts/campaign/main_job.toml: {"id", "params", "result"}, its wall time beside it in
 timing/<id>.json).
 """
 import argparse

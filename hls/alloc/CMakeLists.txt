@@ -6,7 +6,4 @@ add_library(tva_hls_alloc STATIC pso_mpc.cpp csim_allocator.cpp csim_quality.cpp
 target_include_directories(tva_hls_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(tva_hls_alloc PUBLIC tva_hls_types tva_hls_rng tva_alloc PRIVATE tva_warnings)
 
-# The word-length sweep (a long run, not a test): tools/README.md.
-if(TVA_BUILD_TOOLS)
-  add_subdirectory(tools)
-endif()
+# The word-length sweep of FxConfigT: tb/bench/tva_wordlength_sweep.cpp (tb/bench/README.md).

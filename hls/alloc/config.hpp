@@ -22,7 +22,7 @@
 // product, as is the terminal term's x(k+3)^2 (29 b). The set-up runs once per solve on one
 // product engine and uses up to 41-bit words.
 //
-// DECISION (word lengths, tools/README.md): slip_frac 18, coef_width 18. The word-length sweep
+// DECISION (word lengths, tb/bench/README.md): slip_frac 18, coef_width 18. The word-length sweep
 // measures the cost gap to the golden PSO over 5,500 requests (1,000 at the friction limit and
 // the closed loops of dlc_mu0.8_80kmh, dlc_mu0.3_60kmh and the critical dlc_mu0.3_60kmh_traction);
 // every slip_frac from 14 up keeps median and p99 at least kWordLengthMargin = 10 times below the
@@ -120,8 +120,17 @@ inline constexpr MpcConfig kMpc{};
 inline constexpr PsoConfig kPso{};
 
 // Design parameters the sweep varies: fraction bits of the slip state, and width of the
-// per-solve model coefficients Phi, Gamma and the yaw-moment gain.
-template <int kSlipFracBits = 18, int kCoefWidth = 18>
+// per-solve model coefficients Phi, Gamma and the yaw-moment gain. The chosen values are the
+// defaults below. TVA_FX_SLIP_FRAC_BITS / TVA_FX_COEF_WIDTH exist for one use only: the synthesis
+// of word-length variants (scripts/synth/synth_variant.py) compiles the RTL generator alone with
+// them, to write the package of another word length; nothing else is built with them.
+#ifndef TVA_FX_SLIP_FRAC_BITS
+#define TVA_FX_SLIP_FRAC_BITS 18
+#endif
+#ifndef TVA_FX_COEF_WIDTH
+#define TVA_FX_COEF_WIDTH 18
+#endif
+template <int kSlipFracBits = TVA_FX_SLIP_FRAC_BITS, int kCoefWidth = TVA_FX_COEF_WIDTH>
 struct FxConfigT {
   static constexpr int slip_frac_bits = kSlipFracBits;
   static constexpr int coef_width = kCoefWidth;

@@ -5,7 +5,7 @@ improvement of the mean over sca next to the paper's 47 / 41 / 86 %, the share o
 the MPC beats sca, and the completion and yaw-stability counts. Writes table2.json, table2.md and
 table2.png (per-set scatter) into the campaign's result folder.
 
-    /usr/bin/python3 scripts/campaign/table2.py scripts/campaign/table2.toml --out build/campaigns/table2
+    /usr/bin/python3 scripts/campaign/table2.py scripts/campaign/table2.toml --out build/campaigns/table2 [--profile full]
 """
 from __future__ import annotations
 
@@ -123,9 +123,11 @@ def main(argv=None) -> int:
     ap.add_argument("--out", required=True, help="the campaign's result folder")
     ap.add_argument("--report", metavar="DIR",
                     help="also put the table into DIR/report.json (\"table2\") and report.md")
+    ap.add_argument("--profile", default="default",
+                    help="the campaign's profile that was run (full: every scenario)")
     a = ap.parse_args(argv)
     try:
-        runs = tva_campaign.expand(tva_campaign.load_campaign(Path(a.campaign)))
+        runs = tva_campaign.expand(tva_campaign.load_campaign(Path(a.campaign)), a.profile)
     except tva_campaign.CampaignError as e:
         sys.stderr.write(f"table2: {e}\n")
         return 2

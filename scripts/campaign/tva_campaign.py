@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Campaigns of closed-loop runs: expand a campaign file, run it on a local pool of workers or as a
-Slurm job array, resume, retry, report failures, merge the results.
+"""Campaigns of runs (closed loops, link fault runs, sweep configurations, syntheses): expand a
+campaign file, run it on a local pool of workers or as a Slurm job array, resume, retry, report
+failures, merge the results.
 
 A campaign file is TOML (Python's tomllib):
 
@@ -18,6 +19,7 @@ A campaign file is TOML (Python's tomllib):
     allocator = ["mpc_golden", "mpc_exact"]
     [block.sample]              # n seeded random sets, crossed with the lists above
     n = 50
+    stream = "weights"          # optional: blocks naming the same stream draw the same sets
     q = { lo = 4275.0, hi = 17100.0 }           # uniform
     w_slip = { lo = 1e5, hi = 1e7, log = true }  # log-uniform
 
@@ -25,6 +27,20 @@ Each run is a dict of parameters; a parameter `foo_bar` becomes the flag `--foo-
 program (`true` becomes a bare `--foo-bar`). A sampled run also carries `set` (0 .. n-1), the same
 for every run crossed with that set. A run's id is a hash of its parameters, so a campaign resumes:
 runs with a result file are skipped.
+
+A block may name its own `program` (then it is a parameter of its runs, part of their ids, not a
+flag): a campaign can mix programs, for example the link fault runs, the word-length sweep's
+configurations and Yosys syntheses on one pool. A program is one of build/tb (`tva_sim`,
+`bench/tva_link_faults`), or, when its name ends in `.py`, a script of the source tree run by this
+Python (`scripts/synth/yosys_synth.py`). Every program takes `--quiet` and `--json FILE` (its
+result) besides the run's flags.
+
+In a string value, `{build}` (the build folder), `{src}` (the source tree) and `{run_dir}` (a folder
+kept for the run's own files, OUT/work/<id>) are replaced when the command is made; the ids use
+the text as written, so they do not depend on the machine.
+
+A block with `profile = "full"` runs only with `run --profile full` (blocks without a profile run
+in every profile): one file holds a campaign's reduced form and its full form.
 
 Results (under --out): runs/<id>.json {"id", "params", "result"} with the program's --json output
 less its wall time (identical whatever the backend); timing/<id>.json {"wall_s", "attempts",
@@ -52,8 +68,17 @@ import tomllib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-# Keys of the program's JSON that depend on the machine, not on the run: kept out of the result.
+# Keys of the program's JSON that depend on the machine, not on the run: kept out of the result
+# at every depth (the run's own wall time is in timing/<id>.json).
 TIMING_KEYS = ("wall_s",)
+
+
+def without_timing(x):
+    if isinstance(x, dict):
+        return {k: without_timing(v) for k, v in x.items() if k not in TIMING_KEYS}
+    if isinstance(x, list):
+        return [without_timing(v) for v in x]
+    return x
 
 
 class CampaignError(Exception):
@@ -79,8 +104,8 @@ def run_id(params: dict) -> str:
     return hashlib.sha1(text.encode()).hexdigest()[:16]
 
 
-def expand(campaign: dict) -> list[dict]:
-    """Every run of a parsed campaign file, in a fixed order, each {"id", "params"}."""
+def expand(campaign: dict, profile: str = "default") -> list[dict]:
+    """Every run of a parsed campaign file in `profile`, in a fixed order, each {"id", "params"}."""
     head = campaign.get("campaign", {})
     blocks = campaign.get("block", [])
     if not blocks:
@@ -89,8 +114,15 @@ def expand(campaign: dict) -> list[dict]:
     runs, seen = [], set()
     for b, block in enumerate(blocks):
         lists, fixed, sample = {}, {}, block.get("sample")
+        wanted = block.get("profile")
+        if wanted is not None and not isinstance(wanted, str):
+            raise CampaignError(f"block {b}: profile must be a name")
+        if wanted is not None and wanted != profile:
+            continue
+        if isinstance(block.get("program", ""), list):
+            raise CampaignError(f"block {b}: program must be one name, not a list")
         for key, value in block.items():
-            if key == "sample":
+            if key in ("sample", "profile"):
                 continue
             if isinstance(value, list):
                 if not value:
@@ -105,8 +137,11 @@ def expand(campaign: dict) -> list[dict]:
             n = int(sample.get("n", 0))
             if n < 1:
                 raise CampaignError(f"block {b}: sample.n must be >= 1")
-            rng = random.Random(f"{seed}/{b}")
-            keys = sorted(k for k in sample if k != "n")
+            # The random stream: the block's own, or one shared by name (blocks with the same
+            # stream and keys draw the same sets, e.g. one set list over two profiles' blocks).
+            stream = sample.get("stream", b)
+            rng = random.Random(f"{seed}/{stream}")
+            keys = sorted(k for k in sample if k not in ("n", "stream"))
             sets = [{k: _sample_value(rng, k, sample[k]) for k in keys} for _ in range(n)]
         names = list(lists)
         for k, drawn in enumerate(sets):
@@ -120,6 +155,8 @@ def expand(campaign: dict) -> list[dict]:
                 if rid not in seen:
                     seen.add(rid)
                     runs.append({"id": rid, "params": params})
+    if not runs:
+        raise CampaignError(f"the campaign has no run in profile {profile!r}")
     return runs
 
 
@@ -134,16 +171,28 @@ def load_campaign(path: Path) -> dict:
 
 
 # -------------------------------------------------------------------------------------- one run
-def command_of(params: dict, program: Path, json_out: Path) -> list[str]:
-    cmd = [str(program)]
+def program_path(name: str, build: Path) -> Path:
+    """A program of build/tb, or (a name ending in .py) a script of the source tree."""
+    return ROOT / name if name.endswith(".py") else build / "tb" / name
+
+
+def program_of(run: dict, default: str, build: Path) -> Path:
+    return program_path(run["params"].get("program", default), build)
+
+
+def command_of(params: dict, program: Path, json_out: Path, ctx: dict) -> list[str]:
+    """The run's command line; ctx = {"build", "src", "run_dir"} for the placeholders."""
+    cmd = [sys.executable, str(program)] if program.suffix == ".py" else [str(program)]
     for key, value in params.items():
-        if key == "set":
+        if key in ("set", "program"):
             continue
         flag = "--" + key.replace("_", "-")
         if value is True:
             cmd.append(flag)
         elif value is False:
             continue
+        elif isinstance(value, str):
+            cmd += [flag, value.format_map(ctx) if "{" in value else value]
         else:
             cmd += [flag, repr(value) if isinstance(value, float) else str(value)]
     return cmd + ["--quiet", "--json", str(json_out)]
@@ -157,10 +206,15 @@ def _write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def execute(run: dict, out: Path, program: Path, retries: int, backend: str,
-            timeout_s: float | None = None) -> bool:
-    """Runs one run (up to 1 + retries attempts); writes its result or its failure. True if done."""
-    rid, params = run["id"], run["params"]
+def execute(run: dict, out: Path, retries: int, backend: str, timeout_s: float | None,
+            build: Path) -> bool:
+    """Runs one run (up to 1 + retries attempts) with its program run["program"]; writes its
+    result or its failure. True if done."""
+    rid, params, program = run["id"], run["params"], Path(run["program"])
+    run_dir = out / "work" / rid
+    ctx = {"build": str(build), "src": str(ROOT), "run_dir": str(run_dir)}
+    if any(isinstance(v, str) and "{run_dir}" in v for v in params.values()):
+        run_dir.mkdir(parents=True, exist_ok=True)
     result_path = out / "runs" / f"{rid}.json"
     if result_path.exists():
         return True
@@ -169,7 +223,11 @@ def execute(run: dict, out: Path, program: Path, retries: int, backend: str,
     for attempt in range(1, retries + 2):
         with tempfile.TemporaryDirectory(dir=out, prefix=".run_") as tmp:
             json_out = Path(tmp) / "metrics.json"
-            cmd = command_of(params, program, json_out)
+            try:
+                cmd = command_of(params, program, json_out, ctx)
+            except (KeyError, ValueError) as e:
+                raise CampaignError(f"run {rid}: bad placeholder in its parameters ({e}); "
+                                    "known: {build}, {src}, {run_dir}") from None
             t0 = time.monotonic()
             try:
                 p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
@@ -181,9 +239,7 @@ def execute(run: dict, out: Path, program: Path, retries: int, backend: str,
                 ok, err = False, f"timed out after {timeout_s} s"
             wall = time.monotonic() - t0
             if ok:
-                metrics = json.loads(json_out.read_text())
-                for k in TIMING_KEYS:
-                    metrics.pop(k, None)
+                metrics = without_timing(json.loads(json_out.read_text()))
                 _write_atomic(out / "timing" / f"{rid}.json",
                               json.dumps({"wall_s": wall, "attempts": attempt, "backend": backend}) + "\n")
                 _write_atomic(result_path, json.dumps({"id": rid, "params": params, "result": metrics},
@@ -229,7 +285,7 @@ def count(out: Path, runs: list[dict]) -> tuple[int, int]:
 
 
 # ---------------------------------------------------------------------------------- backends
-def run_local(runs: list[dict], out: Path, program: Path, workers: int, retries: int,
+def run_local(runs: list[dict], out: Path, build: Path, workers: int, retries: int,
               quiet: bool, timeout_s: float | None) -> int:
     todo = [r for r in runs if not (out / "runs" / f"{r['id']}.json").exists()]
     for r in todo:  # a new attempt starts clean
@@ -240,7 +296,7 @@ def run_local(runs: list[dict], out: Path, program: Path, workers: int, retries:
     prog = Progress(len(runs), done, quiet)
     failed = 0
     with cf.ThreadPoolExecutor(max_workers=workers) as pool:
-        futures = [pool.submit(execute, r, out, program, retries, "local", timeout_s) for r in todo]
+        futures = [pool.submit(execute, r, out, retries, "local", timeout_s, build) for r in todo]
         try:
             for fut in cf.as_completed(futures):
                 if fut.result():
@@ -263,7 +319,7 @@ def _slurm(cmd: list[str]) -> str:
     return p.stdout
 
 
-def run_slurm(runs: list[dict], out: Path, program: Path, chunk: int, retries: int, quiet: bool,
+def run_slurm(runs: list[dict], out: Path, build: Path, chunk: int, retries: int, quiet: bool,
               sbatch_args: list[str], timeout_s: float | None, poll_s: float) -> int:
     todo = [r for r in runs if not (out / "runs" / f"{r['id']}.json").exists()]
     if not todo:
@@ -275,7 +331,7 @@ def run_slurm(runs: list[dict], out: Path, program: Path, chunk: int, retries: i
     chunks = math.ceil(len(todo) / chunk)
     _write_atomic(out / "slurm" / "todo.json", json.dumps(todo) + "\n")
     worker = [sys.executable, str(Path(__file__).resolve()), "worker", "--out", str(out),
-              "--program", str(program), "--chunk-size", str(chunk), "--retries", str(retries)]
+              "--build", str(build), "--chunk-size", str(chunk), "--retries", str(retries)]
     if timeout_s:
         worker += ["--timeout", str(timeout_s)]
     script = "#!/bin/sh\nexec " + shlex.join(worker) + ' --chunk "$SLURM_ARRAY_TASK_ID"\n'
@@ -319,7 +375,7 @@ def worker_main(a: argparse.Namespace) -> int:
     part = todo[a.chunk * a.chunk_size:(a.chunk + 1) * a.chunk_size]
     bad = 0
     for r in part:
-        bad += not execute(r, out, Path(a.program), a.retries, "slurm", a.timeout)
+        bad += not execute(r, out, a.retries, "slurm", a.timeout, Path(a.build))
     return 1 if bad else 0
 
 
@@ -358,16 +414,25 @@ def merge(out: Path, runs: list[dict]) -> dict:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(
         prog="tva_campaign.py",
-        description="Runs a campaign of closed-loop runs (a TOML campaign file) on a local pool of "
-                    "workers or as a Slurm job array; resumable; merges the results.")
-    sub = ap.add_subparsers(dest="cmd", required=True)
+        description="Runs a campaign (a TOML file of runs of the project's programs: closed loops, "
+                    "link fault runs, sweep configurations, syntheses) on a local pool of workers "
+                    "or as a Slurm job array; resumable; merges the results.")
+    sub = ap.add_subparsers(dest="cmd", required=True, metavar="{expand,run,merge,files}")
     def common(p):
         p.add_argument("campaign", help="campaign file (TOML)")
         p.add_argument("--out", required=True, help="result folder (a shared folder for Slurm)")
+    def profile(p):
+        p.add_argument("--profile", default="default",
+                       help="which blocks: those without a profile and those of this one (e.g. full)")
     pe = sub.add_parser("expand", help="list the runs (id and parameters) as JSON lines")
     pe.add_argument("campaign")
+    profile(pe)
     pr = sub.add_parser("run", help="run what has no result yet, then merge")
     common(pr)
+    profile(pr)
+    pr.add_argument("--exclude", action="append", default=[], metavar="KEY=VALUE",
+                    help="leave out the runs whose parameter KEY has the text VALUE (repeatable), "
+                         "e.g. --exclude program=scripts/synth/yosys_synth.py")
     pr.add_argument("--backend", choices=["local", "slurm"], default="local")
     pr.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="local: worker processes")
     pr.add_argument("--chunk-size", type=int, default=8, help="slurm: runs per array task")
@@ -382,9 +447,18 @@ def main(argv: list[str] | None = None) -> int:
     pr.add_argument("--fresh", action="store_true", help="drop the results in --out and run everything")
     pm = sub.add_parser("merge", help="summary.csv and summary.json of the results so far")
     common(pm)
+    profile(pm)
+    pf = sub.add_parser("files", help="the result files of the runs, one path per line "
+                                      "(--where key=value selects runs by a parameter)")
+    common(pf)
+    profile(pf)
+    pf.add_argument("--where", action="append", default=[], metavar="KEY=VALUE",
+                    help="keep runs whose parameter KEY has the text VALUE (repeatable)")
+    pf.add_argument("--exclude", action="append", default=[], metavar="KEY=VALUE",
+                    help="leave out runs whose parameter KEY has the text VALUE (repeatable)")
     pw = sub.add_parser("worker", help=argparse.SUPPRESS)
     pw.add_argument("--out", required=True)
-    pw.add_argument("--program", required=True)
+    pw.add_argument("--build", required=True)
     pw.add_argument("--chunk", type=int, required=True)
     pw.add_argument("--chunk-size", type=int, required=True)
     pw.add_argument("--retries", type=int, default=1)
@@ -394,7 +468,18 @@ def main(argv: list[str] | None = None) -> int:
         if a.cmd == "worker":
             return worker_main(a)
         campaign = load_campaign(Path(a.campaign))
-        runs = expand(campaign)
+        runs = expand(campaign, a.profile)
+        def pairs(opts, name):
+            out = []
+            for w in opts:
+                if "=" not in w:
+                    raise CampaignError(f"{name} {w}: expected KEY=VALUE")
+                out.append(tuple(w.split("=", 1)))
+            return out
+        drop = pairs(getattr(a, "exclude", []), "--exclude")
+        runs = [r for r in runs if not any(str(r["params"].get(k)) == v for k, v in drop)]
+        if not runs:
+            raise CampaignError("every run is excluded")
         if a.cmd == "expand":
             for r in runs:
                 print(json.dumps(r, sort_keys=True))
@@ -404,25 +489,44 @@ def main(argv: list[str] | None = None) -> int:
         if a.cmd == "merge":
             print(json.dumps(merge(out, runs)))
             return 0
-        program = Path(a.build) / "tb" / campaign.get("campaign", {}).get("program", "tva_sim")
-        if not os.access(program, os.X_OK):
-            raise CampaignError(f"no program {program} (build the project first, or pass --build)")
-        # Results are resumed only from the same build of the program: its hash is kept beside them.
-        digest = hashlib.sha1(program.read_bytes()).hexdigest()
+        if a.cmd == "files":
+            want = pairs(a.where, "--where")
+            for r in runs:
+                f = out / "runs" / f"{r['id']}.json"
+                if f.exists() and all(str(r["params"].get(k)) == v for k, v in want):
+                    print(f)
+            return 0
+        build = Path(a.build).resolve()
+        default = campaign.get("campaign", {}).get("program", "tva_sim")
+        for r in runs:
+            r["program"] = str(program_of(r, default, build))
+        programs = sorted({r["program"] for r in runs})
+        for prog in map(Path, programs):
+            if prog.suffix == ".py" and not prog.is_file():
+                raise CampaignError(f"no script {prog}")
+            if prog.suffix != ".py" and not os.access(prog, os.X_OK):
+                raise CampaignError(f"no program {prog} (build the project first, or pass --build)")
+        # Results are resumed only from the same build of the programs: a hash of them is kept
+        # beside the results (other inputs, such as the RTL a synthesis reads, are not in it: after
+        # changing those, run with --fresh).
+        h = hashlib.sha1()
+        for prog in programs:
+            h.update(Path(prog).read_bytes())
+        digest = h.hexdigest()
         stamp = out / "program.sha1"
         if a.fresh:
-            for sub in ("runs", "timing", "failed", "slurm"):
+            for sub in ("runs", "timing", "failed", "slurm", "work"):
                 shutil.rmtree(out / sub, ignore_errors=True)
         elif stamp.exists() and stamp.read_text().strip() != digest and any((out / "runs").glob("*.json")):
-            raise CampaignError(f"the results in {out} come from another build of {program.name}; "
-                                "pass --fresh to start over")
+            raise CampaignError(f"the results in {out} come from another build of "
+                                f"{', '.join(Path(p).name for p in programs)}; pass --fresh to start over")
         _write_atomic(stamp, digest + "\n")
         if a.workers < 1 or a.chunk_size < 1 or a.retries < 0:
             raise CampaignError("--workers and --chunk-size must be >= 1, --retries >= 0")
         if a.backend == "local":
-            failed = run_local(runs, out, program, a.workers, a.retries, a.quiet, a.timeout)
+            failed = run_local(runs, out, build, a.workers, a.retries, a.quiet, a.timeout)
         else:
-            failed = run_slurm(runs, out, program, a.chunk_size, a.retries, a.quiet, a.sbatch_arg,
+            failed = run_slurm(runs, out, build, a.chunk_size, a.retries, a.quiet, a.sbatch_arg,
                                a.timeout, a.poll)
         summary = merge(out, runs)
         if failed:

@@ -24,6 +24,7 @@ from report_sections import Report  # noqa: E402
 
 MARK_SYN = "## Synthesis (Yosys)"
 MARK_PAPER = "## Against the paper (Table 3)"
+MARK_VAR = "## Word-length variants (Yosys)"
 
 
 def load(path, what):
@@ -32,6 +33,47 @@ def load(path, what):
             return json.load(f)
     except (OSError, ValueError) as e:
         raise ValueError(f"{what} {path}: {e}") from None
+
+
+def load_table(path, what):
+    """A synthesis table: yosys_synth.py's JSON, or a result file of the campaign runner
+    ({"id", "params", "result"}; its wall time, if any, from timing/<id>.json beside runs/)."""
+    d = load(path, what)
+    if isinstance(d, dict) and "result" in d and "params" in d:
+        table = dict(d["result"])
+        timing = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(path))), "timing",
+                              os.path.basename(path))
+        if os.path.exists(timing):
+            table["wall_s"] = load(timing, "timing")["wall_s"]
+        return table
+    return d
+
+
+def core_row(syn):
+    return next((b for b in syn.get("blocks", []) if b["block"] == syn.get("core")), None)
+
+
+def variants_section(syn, variants):
+    """Core figures of the word-length variants next to the chosen design."""
+    rows = ["The same RTL synthesised with the package of other word lengths "
+            "(scripts/synth/synth_variant.py; the section Word lengths of the fixed-point allocator gives their cost gap). Only the chosen "
+            "configuration is co-simulated against its C++ model; a variant is elaborated and "
+            "synthesised, not simulated.", "",
+            "| slip frac bits | coef width | core LUT6 | FF | mul18 | memory bits | logic depth | "
+            "within budget |", "|---:|---:|---:|---:|---:|---:|---:|---|"]
+    entries = []
+    for v in variants:
+        c = core_row(v)
+        entries.append((v["variant"]["slip_frac_bits"], v["variant"]["coef_width"], c, v, False))
+    if syn is not None and "slip_frac_bits" in syn:
+        entries.append((syn["slip_frac_bits"], syn["coef_width"], core_row(syn), syn, True))
+    for s, w, c, v, chosen in sorted(entries, key=lambda e: (e[0], e[1])):
+        b = v["budget"]
+        ok = c["lut6"] <= b["lut6"] and c["mul18"] <= b["mul18"]
+        rows.append(f"| {s}{' (chosen)' if chosen else ''} | {w} | {fmt_int(c['lut6'])} | "
+                    f"{fmt_int(c['ff'])} | {fmt_mul(c['mul18'])} | {fmt_int(c['bram_bits'])} | "
+                    f"{c['logic_depth']} | {'yes' if ok else 'NO'} |")
+    return rows
 
 
 def fmt_int(x):
@@ -44,7 +86,8 @@ def fmt_mul(x):
 
 def synthesis_section(syn, target):
     core = next((b for b in syn["blocks"] if b["block"] == syn["core"]), None)
-    rows = [f"{syn['tool']} on `{syn['top']}` ({syn['seconds']:.0f} s). Each block's figures "
+    took = f", {syn['wall_s']:.0f} s" if syn.get("wall_s") is not None else ""
+    rows = [f"{syn['tool']} on `{syn['top']}`{took}. Each block's figures "
             "include the blocks below it and all its instances. lut6: ALUT cells (each at most one "
             "six-input LUT; adder bits included); mul18: Stratix III 18x18 multipliers (an 18x18 "
             "product 1; a wider one, Yosys's 27x27 cell, 4: Stratix III's 36x36 mode; 9x9 0.5); memory bits: width x depth of the inferred memories; logic depth: "
@@ -157,22 +200,31 @@ def main(argv=None):
     ap.add_argument("--report", required=True, metavar="DIR", help="report directory")
     ap.add_argument("--target", required=True, metavar="FILE",
                     help="tva_target.json (build/rtl/generated)")
-    ap.add_argument("--synth", metavar="FILE", help="synthesis.json of yosys_synth.py")
+    ap.add_argument("--synth", metavar="FILE",
+                    help="synthesis table of yosys_synth.py (its JSON, or the campaign runner's "
+                         "result file of the run)")
+    ap.add_argument("--variant", metavar="FILE", action="append", default=[],
+                    help="synthesis table of a word-length variant (synth_variant.py's JSON or "
+                         "its result file); repeatable")
     ap.add_argument("--quartus", metavar="FILE", help="JSON of scripts/quartus/quartus_report.py")
     args = ap.parse_args(argv)
     try:
         target = load(args.target, "target")
         rep = Report(args.report)
-        syn = load(args.synth, "synthesis table") if args.synth else None
+        syn = load_table(args.synth, "synthesis table") if args.synth else None
         if syn and args.quartus:
             syn["quartus"] = load(args.quartus, "Quartus figures")
+        variants = [load_table(v, "variant synthesis table") for v in args.variant]
+        bad = [p for p, v in zip(args.variant, variants) if "variant" not in v or core_row(v) is None]
+        if bad:
+            raise ValueError("not a variant's synthesis table (synth_variant.py): " + ", ".join(bad))
     except (OSError, ValueError) as e:
         print(f"merge_synth.py: {e}", file=sys.stderr)
         return 1
     rep.json["paper"] = {"cycles": target["paper_cycles"], "time_ms": target["paper_time_ms"],
                          "luts": target["paper_luts"], "slack_ns": target["paper_slack_ns"]}
     if syn:
-        core = next((b for b in syn.get("blocks", []) if b["block"] == syn.get("core")), None)
+        core = core_row(syn)
         if core is None:
             print(f"merge_synth.py: {args.synth}: no row for the core {syn.get('core')}",
                   file=sys.stderr)
@@ -180,8 +232,15 @@ def main(argv=None):
         # report.json "synthesis": the core's figures at the top, the table below.
         for k in ("lut6", "ff", "mul18", "bram_bits", "logic_depth"):
             syn[k] = core[k]
+        syn["slip_frac_bits"], syn["coef_width"] = target["slip_frac_bits"], target["coef_width"]
         rep.json["synthesis"] = syn
         rep.set_section(MARK_SYN, synthesis_section(syn, target))
+    if variants:
+        rep.json["synthesis_variants"] = [
+            dict(v["variant"], **{k: core_row(v)[k] for k in ("lut6", "ff", "mul18", "bram_bits",
+                                                             "logic_depth")},
+                 budget=v["budget"]) for v in variants]
+        rep.set_section(MARK_VAR, variants_section(syn, variants))
     rep.set_section(MARK_PAPER, paper_section(rep, target, syn))
     rep.save()
     print(f"merge_synth.py: synthesis and paper comparison into {rep.json_path} and {rep.md_path}")

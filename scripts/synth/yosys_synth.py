@@ -43,6 +43,10 @@ FF_CELLS = ("MISTRAL_FF",)
 DSP_CELLS = ("MISTRAL_MUL18X18", "MISTRAL_MUL27X27", "MISTRAL_MUL9X9")
 
 
+def say(msg):
+    sys.stderr.write("yosys_synth.py: " + msg)
+
+
 def fail(msg):
     sys.stderr.write("yosys_synth.py: " + msg + "\n")
     sys.exit(2)
@@ -189,10 +193,15 @@ def main():
     ap.add_argument("--top", default=None, help="top module (default: board_top of tva_target.json)")
     ap.add_argument("--core", default=None,
                     help="block held to the budget (default: core_top of tva_target.json)")
-    ap.add_argument("--out", required=True, help="JSON table to write")
+    ap.add_argument("--out", "--json", dest="out", required=True,
+                    help="JSON table to write (--json: the campaign runner's name for it)")
     ap.add_argument("--work", default=None, help="folder for the Yosys logs (default: next to --out)")
     ap.add_argument("--yosys", default="yosys", help="Yosys executable")
+    ap.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     args = ap.parse_args()
+    global say
+    if args.quiet:
+        say = lambda msg: None  # noqa: E731
 
     target_path = os.path.join(args.gen, "tva_target.json")
     try:
@@ -208,7 +217,7 @@ def main():
 
     # ---- before mapping: memories (width x depth) and products ($mul) of every module
     mem_json = os.path.join(work, "memories.json")
-    sys.stderr.write("yosys_synth.py: memories and products of %s ...\n" % top)
+    say("memories and products of %s ...\n" % top)
     run_yosys(args.yosys, read + "hierarchy -check -top %s; proc; opt -fast; wreduce; opt_clean; memory -nomap; "
               "write_json %s" % (top, mem_json), os.path.join(work, "memories.log"), "memories")
     with open(mem_json) as f:
@@ -219,7 +228,7 @@ def main():
     stat_json = os.path.join(work, "stat.json")
     hier_json = os.path.join(work, "mapped_hier.json")
     flat_json = os.path.join(work, "mapped_flat.json")
-    sys.stderr.write("yosys_synth.py: synth_intel_alm -family cyclonev on %s (several minutes) ...\n" % top)
+    say("synth_intel_alm -family cyclonev on %s (several minutes) ...\n" % top)
     secs = run_yosys(args.yosys, read + "synth_intel_alm -family cyclonev -noflatten -top %s; "
                      "tee -q -o %s stat -json; write_json %s; flatten; write_json %s" %
                      (top, stat_json, hier_json, flat_json),
@@ -234,7 +243,7 @@ def main():
     except ValueError as e:
         fail("cannot parse %s: %s" % (stat_json, e))
     modules = {strip(k): v for k, v in raw_modules.items()}
-    sys.stderr.write("yosys_synth.py: logic levels ...\n")
+    say("logic levels ...\n")
     with open(hier_json) as f:
         depth = {strip(k): v for k, v in logic_depth.netlist_depths(json.load(f)).items()}
     with open(flat_json) as f:
@@ -302,7 +311,7 @@ def main():
     if core is None:
         fail("the core %s is not in the hierarchy of %s" % (core_name, top))
     out = {"tool": "yosys 0.23 synth_intel_alm -family cyclonev -noflatten", "top": top,
-           "core": core_name, "seconds": round(secs, 1),
+           "core": core_name, "wall_s": round(secs, 1),
            "lut6": core["lut6"], "ff": core["ff"], "mul18": core["mul18"],
            "bram_bits": core["bram_bits"], "logic_depth": core["logic_depth"],
            "logic_depth_flat": flat_depth,

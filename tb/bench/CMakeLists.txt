@@ -6,6 +6,12 @@ target_link_libraries(tva_bench_alloc PRIVATE tva_alloc tva_hls_alloc benchmark:
 add_executable(tva_alloc_quality tva_alloc_quality.cpp)
 target_link_libraries(tva_alloc_quality PRIVATE tva_alloc tva_warnings)
 
+# The word-length sweep of the fixed-point allocator against the golden PSO (sweep.csv, sweep.md;
+# plot_sweep.py draws sweep.png, merge_sweep_runs.py merges runs of one configuration each). A
+# full run takes minutes; tests/tb runs one configuration on a few requests and the merge.
+add_executable(tva_wordlength_sweep tva_wordlength_sweep.cpp ../apps/cli.cpp)
+target_link_libraries(tva_wordlength_sweep PRIVATE tva_hls_alloc tva_tb tva_warnings)
+
 # RTL cycles per solve against the model and the paper, Verilator speed (when the RTL is built).
 if(TARGET tva_tb_rtl)
   add_executable(tva_bench_rtl tva_bench_rtl.cpp ../apps/cli.cpp)

@@ -16,9 +16,14 @@ foreach(_mode local slurm)
   if(_mode STREQUAL "local")
     set(_label campaign)
   endif()
+  set(_extra)
+  if(_mode STREQUAL "local")
+    # main_job.toml's programs: the board's fault bench (RTL) and the sweep (tools)
+    set(_extra "$<$<AND:$<TARGET_EXISTS:tva_link_faults>,$<TARGET_EXISTS:tva_wordlength_sweep>>:--main-job>")
+  endif()
   add_test(NAME campaign_${_mode}
     COMMAND ${TVA_CAMPAIGN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
-            --build ${CMAKE_BINARY_DIR} --mode ${_mode})
+            --build ${CMAKE_BINARY_DIR} --mode ${_mode} ${_extra})
   set_tests_properties(campaign_${_mode} PROPERTIES LABELS ${_label} TIMEOUT 300)
 endforeach()
 set_tests_properties(campaign_slurm PROPERTIES RESOURCE_LOCK slurm_cluster DEPENDS campaign_local

@@ -3,7 +3,8 @@
 
   --mode local   expansion (cross products, seeded samples, ids), the local pool (results, a
                  failing run retried and reported, exit status), resuming (finished runs are not
-                 run again), merge.
+                 run again), merge; a campaign of two programs (tva_sim and echo_run.py) with
+                 placeholders, profiles, a shared sample stream, files --where, --exclude.
   --mode slurm   a one-node Slurm cluster on this machine (scripts/campaign/slurm_local.sh,
                  under the build folder), the same campaign through the Slurm backend and the
                  local one: identical result files. The cluster is stopped whatever happens.
@@ -41,6 +42,44 @@ n = 2
 q = { lo = 4275.0, hi = 17100.0 }
 w_slip = { lo = 1e5, hi = 1e7, log = true }
 """
+# Two programs on one pool, placeholders, profiles, a shared sample stream.
+MIXED = """
+[campaign]
+name = "mixed"
+seed = 3
+
+[[block]]
+scenario = "dlc_mu0.3_60kmh"
+allocator = "none"
+duration = 2.0
+
+[[block]]
+program = "tests/campaign/echo_run.py"
+tag = ["a", "b"]
+where = "{build}/x"
+work = "{run_dir}"
+
+[[block]]
+profile = "full"
+program = "tests/campaign/echo_run.py"
+tag = "c"
+
+[[block]]
+program = "tests/campaign/echo_run.py"
+tag = "s1"
+[block.sample]
+n = 2
+stream = "w"
+q = { lo = 1.0, hi = 2.0 }
+
+[[block]]
+program = "tests/campaign/echo_run.py"
+tag = "s2"
+[block.sample]
+n = 2
+stream = "w"
+q = { lo = 1.0, hi = 2.0 }
+"""
 BROKEN = """
 [[block]]
 scenario = "no_such_scenario"
@@ -65,7 +104,7 @@ def results(out):
     return sorted((out / "runs").glob("*.json"))
 
 
-def local(build, work):
+def local(build, work, with_main_job):
     camp = work / "c.toml"
     camp.write_text(CAMPAIGN)
     e1, e2 = tool("expand", camp), tool("expand", camp)
@@ -113,6 +152,13 @@ def local(build, work):
           and abs(t["improvement_pct"]["J3e"] - 100 * (sca - mean) / sca) <= 1e-9,
           "table2: the sets' mean and its improvement over sca from the result files")
 
+    mixed(build, work)
+    if with_main_job:
+        main_job(build)
+    else:
+        print("left out: the main_job.toml check (this build has no tva_link_faults or "
+              "tva_wordlength_sweep)")
+
     bad = work / "bad.toml"
     bad.write_text(BROKEN)
     p = tool("run", bad, "--out", work / "bad", "--build", build, "--retries", 1, "--quiet")
@@ -123,6 +169,65 @@ def local(build, work):
     p = tool("run", work / "missing.toml", "--out", work / "x", "--build", build)
     check(p.returncode == 2 and "no campaign file" in p.stderr, "a missing campaign file is a clear error")
     return 0
+
+
+def mixed(build, work):
+    camp = work / "mixed.toml"
+    camp.write_text(MIXED)
+    runs = [json.loads(x) for x in tool("expand", camp).stdout.splitlines()]
+    full = [json.loads(x) for x in tool("expand", camp, "--profile", "full").stdout.splitlines()]
+    check(len(runs) == 1 + 2 + 2 + 2 and len(full) == len(runs) + 1,
+          "a block with profile = \"full\" runs only in the full profile")
+    qs = {r["params"]["tag"]: [] for r in runs if "set" in r["params"]}
+    for r in runs:
+        if "set" in r["params"]:
+            qs[r["params"]["tag"]].append(r["params"]["q"])
+    check(qs["s1"] == qs["s2"], "blocks naming one sample stream draw the same sets")
+    out = work / "mixed"
+    p = tool("run", camp, "--out", out, "--build", build, "--workers", 2, "--quiet")
+    check(p.returncode == 0, f"a campaign of two programs runs ({p.stderr.strip()[-300:]})")
+    res = {r["id"]: json.loads((out / "runs" / f"{r['id']}.json").read_text()) for r in runs}
+    echo = [v for v in res.values() if v["params"].get("program") == "tests/campaign/echo_run.py"
+            and v["params"]["tag"] in ("a", "b")]
+    check(len(echo) == 2 and all(v["result"]["flags"]["where"] == f"{build}/x" for v in echo),
+          "{build} is replaced by the build folder in the command")
+    check(all(v["result"]["flags"]["work"] == str(out.resolve() / "work" / v["id"])
+              and (out / "work" / v["id"] / "left_here.txt").exists() for v in echo),
+          "{run_dir} is the run's own kept folder OUT/work/<id>")
+    check(all("program" not in v["result"]["flags"] and "tag" in v["result"]["flags"] for v in echo),
+          "a block's program is a parameter of the run, not a flag")
+    sim = [v for v in res.values() if "program" not in v["params"]]
+    check(len(sim) == 1 and "J1e" in sim[0]["result"], "the campaign's default program ran the other block")
+    f = tool("files", camp, "--out", out, "--where", "program=tests/campaign/echo_run.py",
+             "--where", "tag=a")
+    check(f.returncode == 0 and len(f.stdout.split()) == 1 and f.stdout.strip().endswith(
+          f"{echo[0]['id'] if echo[0]['params']['tag'] == 'a' else echo[1]['id']}.json"),
+          "files --where selects result files by parameters")
+    ex = work / "mixed_ex"
+    p = tool("run", camp, "--out", ex, "--build", build, "--quiet", "--exclude",
+             "program=tests/campaign/echo_run.py")
+    check(p.returncode == 0 and len(results(ex)) == 1, "--exclude leaves runs out")
+
+
+def main_job(build):
+    """scripts/campaign/main_job.toml names exactly the sweep's configurations (the program's
+    compile-time list) and the programs it names exist in this build."""
+    camp = ROOT / "scripts" / "campaign" / "main_job.toml"
+    for prof in ("default", "full"):
+        e = tool("expand", camp, "--profile", prof)
+        check(e.returncode == 0, f"main_job.toml expands ({prof})")
+        runs = [json.loads(x)["params"] for x in e.stdout.splitlines()]
+        progs = {r["program"] for r in runs}
+        check(all((ROOT / p).is_file() if p.endswith(".py") else os.access(build / "tb" / p, os.X_OK)
+                  for p in progs), f"main_job.toml ({prof}): every program exists: {sorted(progs)}")
+    sweep = build / "tb" / "bench" / "tva_wordlength_sweep"
+    lst = subprocess.run([str(sweep), "--list"], capture_output=True, text=True)
+    check(lst.returncode == 0, "tva_wordlength_sweep --list")
+    listed = sorted(tuple(map(int, x.split())) for x in lst.stdout.splitlines() if x.strip())
+    named = sorted((r["slip_frac"], r["coef_width"]) for r in runs
+                   if r["program"] == "bench/tva_wordlength_sweep")
+    check(listed == named and len(named) > 1,
+          f"main_job.toml's sweep runs are the program's configurations ({len(listed)})")
 
 
 def slurm(build, work):
@@ -161,9 +266,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--build", required=True)
     ap.add_argument("--mode", choices=["local", "slurm"], required=True)
+    ap.add_argument("--main-job", action="store_true",
+                    help="local: also check scripts/campaign/main_job.toml against the build")
     a = ap.parse_args()
     with tempfile.TemporaryDirectory(dir=a.build, prefix="campaign_test_") as d:
-        return (local if a.mode == "local" else slurm)(Path(a.build).resolve(), Path(d))
+        if a.mode == "local":
+            return local(Path(a.build).resolve(), Path(d), a.main_job)
+        return slurm(Path(a.build).resolve(), Path(d))
 
 
 if __name__ == "__main__":

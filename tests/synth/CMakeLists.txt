@@ -13,3 +13,11 @@ add_test(NAME synth_scripts
   COMMAND ${TVA_SYNTH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_synth_scripts.py
           --repo ${CMAKE_SOURCE_DIR} --gen ${TVA_RTL_GEN_DIR})
 set_tests_properties(synth_scripts PROPERTIES LABELS synth TIMEOUT 120)
+# A word-length variant (scripts/synth/synth_variant.py): its generator, package and source list,
+# elaborated by Yosys (the full synthesis is the main job's, run.sh --full).
+if(TVA_YOSYS_EXE)
+  add_test(NAME synth_variant_elaborates
+    COMMAND ${TVA_SYNTH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_synth_variant.py
+            --repo ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+  set_tests_properties(synth_variant_elaborates PROPERTIES LABELS synth TIMEOUT 300)
+endif()

@@ -123,7 +123,7 @@ class MergeSynth(unittest.TestCase):
             json.dump(report, f)
         with open(os.path.join(tmp, "report.md"), "w") as f:
             f.write("# report\n")
-        syn = {"tool": "yosys", "top": "tva_board_top", "core": "tva_pso_mpc", "seconds": 1.0,
+        syn = {"tool": "yosys", "top": "tva_board_top", "core": "tva_pso_mpc", "wall_s": 1.0,
                "blocks": [{"block": "tva_board_top", "parent": None, "instances": 1, "lut6": 1000,
                            "ff": 500, "mul18": 10.0, "bram_bits": 64, "logic_depth": 9},
                           {"block": "tva_pso_mpc", "parent": "tva_board_top", "instances": 1,
