@@ -9,7 +9,8 @@ add_library(tva_alloc STATIC
   exact.cpp
   mpc_allocators.cpp
   request_io.cpp
-  quality.cpp)
+  quality.cpp
+  condensed_cost.cpp)
 # Headers are included relative to golden/ ("alloc/...", "model/...").
 target_include_directories(tva_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # Only the header-only golden/model/vehicle_params.hpp is used (make_tyre is not called); link the

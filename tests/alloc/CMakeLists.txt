@@ -9,7 +9,8 @@ set(_alloc_tests
   test_pso
   test_exact
   test_request_io
-  test_quality)
+  test_quality
+  test_condensed_cost)
 foreach(t IN LISTS _alloc_tests)
   tva_add_test(alloc_${t} SOURCES ${t}.cpp LIBS tva_alloc LABELS alloc)
   target_include_directories(alloc_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
