@@ -3,9 +3,10 @@
 # the board over the virtual serial link), the allocator-quality evaluation, the solve-time and
 # RTL benchmarks, and the report under build/report/ (report.md, report.json, PNG plots). Then
 # the long runs, as campaigns on the local pool (scripts/campaign, build/report/<campaign>/):
-#   main_job.toml     the Yosys synthesis of the board, the link fault campaign (three runs) and
-#                     the word-length sweep (13 runs), about 6 minutes on 2 cores;
-#                     TVA_SYNTH=0, TVA_LINK_FAULTS=0, TVA_SWEEP=0 leave a part out
+#   main_job.toml     the Yosys synthesis of the board, the design space (four other swarms
+#                     synthesised, five swarms' PSO gap), the link fault campaign (three runs)
+#                     and the word-length sweep (13 runs); TVA_SYNTH=0 (synthesis and design
+#                     space), TVA_LINK_FAULTS=0, TVA_SWEEP=0 leave a part out
 #   table2.toml       the paper's Table 2 over 50 random weight sets, on dlc_mu0.3_60kmh and the
 #                     critical traction scenario (202 closed-loop runs); TVA_TABLE2=0 leaves it out
 #   robustness.toml   the robustness map, 567 runs; TVA_ROBUSTNESS=0
@@ -44,7 +45,8 @@ CAMPAIGN=(/usr/bin/python3 "$ROOT/scripts/campaign/tva_campaign.py")
 MAIN_JOB=("$ROOT/scripts/campaign/main_job.toml" --out "$OUT/main_job" --profile "$PROFILE")
 EXCLUDE=()
 [ "${TVA_SYNTH:-1}" != 0 ] || EXCLUDE+=(--exclude program=scripts/synth/yosys_synth.py
-                                         --exclude program=scripts/synth/synth_variant.py)
+                                         --exclude program=scripts/synth/synth_variant.py
+                                         --exclude program=bench/tva_alloc_quality)
 [ "${TVA_LINK_FAULTS:-1}" != 0 ] || EXCLUDE+=(--exclude program=bench/tva_link_faults)
 [ "${TVA_SWEEP:-1}" != 0 ] || EXCLUDE+=(--exclude program=bench/tva_wordlength_sweep)
 if [ "${TVA_SYNTH:-1}${TVA_LINK_FAULTS:-1}${TVA_SWEEP:-1}" != 000 ]; then
@@ -58,24 +60,29 @@ if [ "${TVA_LINK_FAULTS:-1}" != 0 ]; then
   /usr/bin/python3 "$ROOT/scripts/merge_link_faults.py" --report "$OUT" "${FILES[@]}" \
     || echo "run.sh: the link fault campaign FAILED (report.json link_faults)" >&2
 fi
-# The synthesis table (and its variants), the Quartus figures if a compiled project is given, and
-# the comparison with the paper's Table 3.
+# The synthesis table, the Quartus figures if a compiled project is given, and the comparison
+# with the paper's Table 3; then the design space (the variants' synthesis and PSO gap).
 MERGE_ARGS=(--report "$OUT" --target "$GEN/tva_target.json")
+SPACE_ARGS=(--report "$OUT" --target "$GEN/tva_target.json")
 if [ "${TVA_SYNTH:-1}" != 0 ]; then
   mapfile -t FILES < <(results scripts/synth/yosys_synth.py)
   if [ ${#FILES[@]} = 1 ]; then
     MERGE_ARGS+=(--synth "${FILES[0]}")
+    SPACE_ARGS+=(--synth "${FILES[0]}")
   else
     echo "run.sh: the Yosys synthesis FAILED (see $OUT/main_job/failed)" >&2
   fi
   mapfile -t FILES < <(results scripts/synth/synth_variant.py)
-  for f in "${FILES[@]}"; do MERGE_ARGS+=(--variant "$f"); done
+  for f in "${FILES[@]}"; do SPACE_ARGS+=(--variant "$f"); done
+  mapfile -t FILES < <(results bench/tva_alloc_quality)
+  for f in "${FILES[@]}"; do SPACE_ARGS+=(--quality "$f"); done
 fi
 if [ -n "${TVA_QUARTUS_PROJECT:-}" ]; then
   /usr/bin/python3 "$ROOT/scripts/quartus/quartus_report.py" --project "$TVA_QUARTUS_PROJECT" \
     --json "$OUT/quartus.json" && MERGE_ARGS+=(--quartus "$OUT/quartus.json")
 fi
 /usr/bin/python3 "$ROOT/scripts/synth/merge_synth.py" "${MERGE_ARGS[@]}"
+[ "${TVA_SYNTH:-1}" = 0 ] || /usr/bin/python3 "$ROOT/scripts/synth/merge_design_space.py" "${SPACE_ARGS[@]}"
 /usr/bin/python3 "$ROOT/scripts/plot_report.py" --report "$OUT"
 /usr/bin/python3 "$ROOT/scripts/plot_compare.py" --report "$OUT"
 if [ "${TVA_SWEEP:-1}" != 0 ]; then

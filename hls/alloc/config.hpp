@@ -117,7 +117,23 @@ constexpr std::uint64_t to_raw(const T& t) {
 inline constexpr VehicleParams kVp{};
 inline constexpr TyreParams kTyre{};
 inline constexpr MpcConfig kMpc{};
-inline constexpr PsoConfig kPso{};
+// The swarm's size and iterations are the golden PsoConfig's. TVA_FX_PARTICLES,
+// TVA_FX_MOVE_ITERATIONS and TVA_FX_PATTERN_ITERATIONS exist for one use only, as the word-length
+// macros below: the synthesis of design variants (scripts/synth/synth_variant.py) compiles the RTL
+// generator alone with them; nothing else is built with them.
+inline constexpr PsoConfig kPso = [] {
+  PsoConfig c{};
+#ifdef TVA_FX_PARTICLES
+  c.particles = TVA_FX_PARTICLES;
+#endif
+#ifdef TVA_FX_MOVE_ITERATIONS
+  c.iterations = TVA_FX_MOVE_ITERATIONS;
+#endif
+#ifdef TVA_FX_PATTERN_ITERATIONS
+  c.pattern_iterations = TVA_FX_PATTERN_ITERATIONS;
+#endif
+  return c;
+}();
 
 // Design parameters the sweep varies: fraction bits of the slip state, and width of the
 // per-solve model coefficients Phi, Gamma and the yaw-moment gain. The chosen values are the

@@ -35,6 +35,9 @@ configurations and Yosys syntheses on one pool. A program is one of build/tb (`t
 Python (`scripts/synth/yosys_synth.py`). Every program takes `--quiet` and `--json FILE` (its
 result) besides the run's flags.
 
+A parameter whose name starts with `_` is a tag: part of the run's id and its result file, not a
+flag (e.g. `_set = "critical"` to tell two request sets apart in a merge).
+
 In a string value, `{build}` (the build folder), `{src}` (the source tree) and `{run_dir}` (a folder
 kept for the run's own files, OUT/work/<id>) are replaced when the command is made; the ids use
 the text as written, so they do not depend on the machine.
@@ -184,7 +187,7 @@ def command_of(params: dict, program: Path, json_out: Path, ctx: dict) -> list[s
     """The run's command line; ctx = {"build", "src", "run_dir"} for the placeholders."""
     cmd = [sys.executable, str(program)] if program.suffix == ".py" else [str(program)]
     for key, value in params.items():
-        if key in ("set", "program"):
+        if key in ("set", "program") or key.startswith("_"):
             continue
         flag = "--" + key.replace("_", "-")
         if value is True:
@@ -500,6 +503,13 @@ def main(argv: list[str] | None = None) -> int:
         default = campaign.get("campaign", {}).get("program", "tva_sim")
         for r in runs:
             r["program"] = str(program_of(r, default, build))
+        for r in runs:  # placeholders checked before any run starts
+            try:
+                command_of(r["params"], Path(r["program"]), Path("x"),
+                           {"build": "", "src": "", "run_dir": ""})
+            except (KeyError, ValueError, IndexError) as e:
+                raise CampaignError(f"run {r['id']}: bad placeholder in its parameters ({e}); "
+                                    "known: {build}, {src}, {run_dir}") from None
         programs = sorted({r["program"] for r in runs})
         for prog in map(Path, programs):
             if prog.suffix == ".py" and not prog.is_file():

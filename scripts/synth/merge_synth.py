@@ -24,7 +24,6 @@ from report_sections import Report  # noqa: E402
 
 MARK_SYN = "## Synthesis (Yosys)"
 MARK_PAPER = "## Against the paper (Table 3)"
-MARK_VAR = "## Word-length variants (Yosys)"
 
 
 def load(path, what):
@@ -51,29 +50,6 @@ def load_table(path, what):
 
 def core_row(syn):
     return next((b for b in syn.get("blocks", []) if b["block"] == syn.get("core")), None)
-
-
-def variants_section(syn, variants):
-    """Core figures of the word-length variants next to the chosen design."""
-    rows = ["The same RTL synthesised with the package of other word lengths "
-            "(scripts/synth/synth_variant.py; the section Word lengths of the fixed-point allocator gives their cost gap). Only the chosen "
-            "configuration is co-simulated against its C++ model; a variant is elaborated and "
-            "synthesised, not simulated.", "",
-            "| slip frac bits | coef width | core LUT6 | FF | mul18 | memory bits | logic depth | "
-            "within budget |", "|---:|---:|---:|---:|---:|---:|---:|---|"]
-    entries = []
-    for v in variants:
-        c = core_row(v)
-        entries.append((v["variant"]["slip_frac_bits"], v["variant"]["coef_width"], c, v, False))
-    if syn is not None and "slip_frac_bits" in syn:
-        entries.append((syn["slip_frac_bits"], syn["coef_width"], core_row(syn), syn, True))
-    for s, w, c, v, chosen in sorted(entries, key=lambda e: (e[0], e[1])):
-        b = v["budget"]
-        ok = c["lut6"] <= b["lut6"] and c["mul18"] <= b["mul18"]
-        rows.append(f"| {s}{' (chosen)' if chosen else ''} | {w} | {fmt_int(c['lut6'])} | "
-                    f"{fmt_int(c['ff'])} | {fmt_mul(c['mul18'])} | {fmt_int(c['bram_bits'])} | "
-                    f"{c['logic_depth']} | {'yes' if ok else 'NO'} |")
-    return rows
 
 
 def fmt_int(x):
@@ -203,9 +179,6 @@ def main(argv=None):
     ap.add_argument("--synth", metavar="FILE",
                     help="synthesis table of yosys_synth.py (its JSON, or the campaign runner's "
                          "result file of the run)")
-    ap.add_argument("--variant", metavar="FILE", action="append", default=[],
-                    help="synthesis table of a word-length variant (synth_variant.py's JSON or "
-                         "its result file); repeatable")
     ap.add_argument("--quartus", metavar="FILE", help="JSON of scripts/quartus/quartus_report.py")
     args = ap.parse_args(argv)
     try:
@@ -214,10 +187,6 @@ def main(argv=None):
         syn = load_table(args.synth, "synthesis table") if args.synth else None
         if syn and args.quartus:
             syn["quartus"] = load(args.quartus, "Quartus figures")
-        variants = [load_table(v, "variant synthesis table") for v in args.variant]
-        bad = [p for p, v in zip(args.variant, variants) if "variant" not in v or core_row(v) is None]
-        if bad:
-            raise ValueError("not a variant's synthesis table (synth_variant.py): " + ", ".join(bad))
     except (OSError, ValueError) as e:
         print(f"merge_synth.py: {e}", file=sys.stderr)
         return 1
@@ -232,15 +201,8 @@ def main(argv=None):
         # report.json "synthesis": the core's figures at the top, the table below.
         for k in ("lut6", "ff", "mul18", "bram_bits", "logic_depth"):
             syn[k] = core[k]
-        syn["slip_frac_bits"], syn["coef_width"] = target["slip_frac_bits"], target["coef_width"]
         rep.json["synthesis"] = syn
         rep.set_section(MARK_SYN, synthesis_section(syn, target))
-    if variants:
-        rep.json["synthesis_variants"] = [
-            dict(v["variant"], **{k: core_row(v)[k] for k in ("lut6", "ff", "mul18", "bram_bits",
-                                                             "logic_depth")},
-                 budget=v["budget"]) for v in variants]
-        rep.set_section(MARK_VAR, variants_section(syn, variants))
     rep.set_section(MARK_PAPER, paper_section(rep, target, syn))
     rep.save()
     print(f"merge_synth.py: synthesis and paper comparison into {rep.json_path} and {rep.md_path}")

@@ -207,6 +207,11 @@ def mixed(build, work):
     p = tool("run", camp, "--out", ex, "--build", build, "--quiet", "--exclude",
              "program=tests/campaign/echo_run.py")
     check(p.returncode == 0 and len(results(ex)) == 1, "--exclude leaves runs out")
+    badph = work / "badph.toml"
+    badph.write_text('[[block]]\nscenario = "dlc_mu0.3_60kmh"\ntrace = "{nowhere}/x.csv"\n')
+    p = tool("run", badph, "--out", work / "badph", "--build", build, "--quiet")
+    check(p.returncode == 2 and "bad placeholder" in p.stderr and not (work / "badph" / "runs").exists(),
+          "an unknown placeholder is a clear error before any run starts")
 
 
 def main_job(build):

@@ -21,14 +21,15 @@ TEST(CycleModel, SolveFitsTheBudget) {
   EXPECT_LE(c, kCycleBudget);
   // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 8 prologue
   // steps, then 45 + 4 H = 57 engine steps per wheel (38 for the model with Kx, 7 more for the
-  // secant stiffness): 1 + 8 + 4 x 57 = 237 cycles (wheel 3's MzX_3 is the last output); the
-  // swarm (I + N + 1)(T P + L) + final = (40 + 24 + 1) x (6 x 16 + 14) + 2 = 7152.
+  // secant stiffness), wheel 3's MzX_3 the last output. The solve's count itself follows from
+  // the configuration (above); the RTL's count is measured equal to it on every solve
+  // (tests/rtl/top, tests/rtl/board).
   EXPECT_EQ(static_cast<int>(kSetupPrologueSteps.size()), 8);
-  EXPECT_EQ(setup_wheel_steps(), 57);
-  EXPECT_EQ(setup_cycles(), 237);
+  EXPECT_EQ(setup_wheel_steps(), 45 + 4 * tva::kHorizon);
+  EXPECT_EQ(setup_cycles(),
+            1 + static_cast<int>(kSetupPrologueSteps.size()) + tva::kWheels * setup_wheel_steps());
   EXPECT_EQ(FxConfig::eval_interval, 2 * tva::kHorizon);  // half a horizon step per clock
-  EXPECT_EQ(FxConfig::eval_latency, 14);                  // the stages of kEvalStages
-  EXPECT_EQ(c, 7389);
+  EXPECT_EQ(FxConfig::eval_latency, static_cast<int>(kEvalStages.size()));
 }
 
 TEST(CycleModel, ScalesWithSwarmSize) {

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""scripts/synth/synth_variant.py --elaborate-only on two word lengths: each variant's generator
-writes a package with its own slip_frac_bits (and the widths that follow from it, tva_cfg_pkg.sv
-SlipW), the chosen design's package in the build is left as it is, and Yosys elaborates the board
-top with the variant's package."""
+"""scripts/synth/synth_variant.py --elaborate-only on two word lengths and a smaller swarm: each
+variant's generator writes a package with its own slip_frac_bits (and the widths that follow from
+it, tva_cfg_pkg.sv SlipW) or particle count (and the cycle count of the same schedule), the chosen
+design's package in the build is left as it is, and Yosys elaborates the board top with the
+variant's package."""
 import argparse
 import json
 import re
@@ -47,7 +48,27 @@ def main():
             srcs = (work / "sources.txt").read_text().split()
             check(all(not s.startswith(str(gen)) for s in srcs) and len(srcs) > 10,
                   f"slip_frac_bits {bits}: every generated source comes from the variant's folder")
+        # A swarm variant: half the particles, its cycle count from the same schedule.
+        work, out = Path(d) / "p", Path(d) / "p.json"
+        half = chosen["particles"] // 2
+        p = subprocess.run([sys.executable, str(tool), "--particles", str(half), "--build", a.build,
+                            "--work", str(work), "--json", str(out), "--elaborate-only", "--quiet"],
+                           capture_output=True, text=True)
+        check(p.returncode == 0, f"particles {half}: generated and elaborated ({p.stderr.strip()[-300:]})")
+        pk = json.loads(out.read_text())["package"]
+        per_iter = lambda n: chosen["eval_interval"] * n + chosen["eval_latency"]  # noqa: E731
+        rounds = chosen["iterations"] + 1
+        final = chosen["solve_cycles"] - chosen["setup_cycles"] - rounds * per_iter(chosen["particles"])
+        check(pk["particles"] == half and pk["slip_frac_bits"] == chosen["slip_frac_bits"]
+              and pk["solve_cycles"] == chosen["setup_cycles"] + rounds * per_iter(half) + final,
+              f"particles {half}: {pk['solve_cycles']} cycles, the chosen schedule with {half} particles")
+        pkg = (work / "generated" / "tva_cfg_pkg.sv").read_text()
+        check(re.search(r"localparam int Particles = %d;" % half, pkg) is not None,
+              f"particles {half}: the package says Particles = {half}")
     check((gen / "tva_cfg_pkg.sv").read_text() == pkg_before, "the build's own package is unchanged")
+    p = subprocess.run([sys.executable, str(tool), "--particles", "12", "--build", a.build,
+                        "--work", "/nonexistent", "--json", "/dev/null"], capture_output=True, text=True)
+    check(p.returncode == 2 and "power of two" in p.stderr, "particles not a power of two: a clear error")
     p = subprocess.run([sys.executable, str(tool), "--slip-frac-bits", "0", "--coef-width", "18",
                         "--build", a.build, "--work", "/nonexistent", "--json", "/dev/null"],
                        capture_output=True, text=True)
