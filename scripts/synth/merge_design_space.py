@@ -28,6 +28,8 @@ from report_sections import Report  # noqa: E402
 from merge_synth import core_row, fmt_int, fmt_mul, load, load_table  # noqa: E402
 
 MARK = "## Design space"
+# The solve time the design aims at (a couple of thousand cycles), drawn for reference.
+CYCLES_AIM = 2500
 SWARM = ("particles", "iterations", "pattern")
 
 
@@ -47,28 +49,36 @@ def plot(rows, target, path):
     except ImportError:
         return False
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.8))
-    for r in rows:
+    for n, r in enumerate(rows):
         lab = f"{r['particles']} x (1+{r['iterations']}+{r['pattern_iterations']})"
         mk = "*" if r["chosen"] else "o"
-        ax1.scatter(r["cycles_per_solve"], r["lut6"], s=90 if r["chosen"] else 40, marker=mk,
-                    color="#cc3311" if r["chosen"] else "#0077bb", zorder=3)
-        ax1.annotate(lab, (r["cycles_per_solve"], r["lut6"]), textcoords="offset points",
-                     xytext=(5, 4), fontsize=7)
+        big = 90 if r["chosen"] else 40
+        lut = 100.0 * r["lut6"] / target["budget_lut6"]
+        mul = 100.0 * r["mul18"] / target["budget_mul18"]
+        ax1.scatter(r["cycles_per_solve"], lut, s=big, marker=mk, color="#0077bb", zorder=3,
+                    label="LUT6" if n == 0 else None)
+        ax1.scatter(r["cycles_per_solve"], mul, s=big, marker=mk, color="#009988", zorder=3,
+                    label="18x18 multipliers" if n == 0 else None)
+        ax1.annotate(lab, (r["cycles_per_solve"], mul), textcoords="offset points",
+                     xytext=(0, -14 - 9 * (n % 2)), fontsize=6.5, ha="center")
         for key, col, name in (("pso_gap_p99_pct", "#0077bb", "closed loop"),
                                ("pso_gap_p99_pct_critical", "#ee7733", "critical condition")):
             if r.get(key) is not None:
                 ax2.scatter(r["cycles_per_solve"], max(r[key], 1e-6), marker=mk, color=col,
-                            s=90 if r["chosen"] else 40, zorder=3,
-                            label=name if r is rows[0] else None)
+                            s=big, zorder=3, label=name if n == 0 else None)
         ax2.annotate(lab, (r["cycles_per_solve"], max(r.get("pso_gap_p99_pct") or 1e-6, 1e-6)),
                      textcoords="offset points", xytext=(5, -10), fontsize=7)
-    ax1.axhline(target["budget_lut6"], color="k", lw=0.8, ls="--")
-    ax1.text(ax1.get_xlim()[0], target["budget_lut6"], " LUT6 budget", va="bottom", fontsize=7)
+    ax1.axhline(100.0, color="k", lw=0.8, ls="--")
+    ax1.set_ylim(0, 115)
+    ax1.text(ax1.get_xlim()[1], 100.0, "budget ", va="bottom", ha="right", fontsize=7)
     for ax in (ax1, ax2):
-        ax.axvline(2500, color="grey", lw=0.8, ls=":")
+        ax.axvline(CYCLES_AIM, color="grey", lw=0.8, ls=":")
+        ax.text(CYCLES_AIM, ax.get_ylim()[1], f" {CYCLES_AIM:,} cycles", va="top", fontsize=7,
+                color="grey")
         ax.set_xlabel("cycles per solve (cycle model)")
         ax.grid(alpha=0.3)
-    ax1.set_ylabel("core LUT6 (Yosys)")
+    ax1.legend(fontsize=7, loc="lower right")
+    ax1.set_ylabel("share of the core's budget [%] (Yosys)")
     ax1.set_title("Resources of the allocator core", fontsize=9)
     ax2.set_yscale("log")
     ax2.set_ylabel("PSO gap to the exact optimum, p99 [%]")
