@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Set-up, build, and the whole test suite through ctest: a Release build runs every test, then
 # an AddressSanitizer + UndefinedBehaviorSanitizer build runs the C++ again (without the RTL's
-# Verilator models, and without the long 10,000-request fixed-point comparison).
+# Verilator models, and without the long 10,000-request fixed-point comparison). With
+# TVA_AC_TYPES_DIR=<ac_types include folder> (Catapult's, or the hlslibs release) the fixed-point
+# C++ is also built against the real ac_types and its suites run (ctest label ac_types).
 #   scripts/test.sh [--help] [--no-sanitize] [extra ctest arguments]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -9,7 +11,7 @@ SANITIZE=1
 ARGS=()
 for a in "$@"; do
   case "$a" in
-    -h|--help) sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --no-sanitize) SANITIZE=0 ;;
     *) ARGS+=("$a") ;;
   esac
@@ -21,6 +23,21 @@ bash "$ROOT/scripts/setup.sh"
 mkdir -p "$ROOT/build"
 tva_build "$ROOT/build"
 (cd "$ROOT/build" && ctest --output-on-failure -j "$JOBS" "${ARGS[@]}")
+
+# The fixed-point C++ against the real ac_types headers, in a tree of its own (no RTL, no
+# programs): the suites labelled ac_types.
+if [ -n "${TVA_AC_TYPES_DIR:-}" ]; then
+  if [ ! -f "$TVA_AC_TYPES_DIR/ac_fixed.h" ]; then
+    echo "test.sh: TVA_AC_TYPES_DIR=$TVA_AC_TYPES_DIR holds no ac_fixed.h" >&2
+    exit 2
+  fi
+  tva_build "$ROOT/build/ac_types" -DTVA_AC_TYPES_DIR="$TVA_AC_TYPES_DIR" -DTVA_BUILD_RTL=OFF \
+    -DTVA_BUILD_TOOLS=OFF
+  (cd "$ROOT/build/ac_types" && ctest --output-on-failure -j "$JOBS" -L ac_types "${ARGS[@]}")
+else
+  echo "test.sh: the ac_types leg is not run: TVA_AC_TYPES_DIR is not set (the include folder of" \
+       "the real ac_types headers, e.g. Catapult's \$MGC_HOME/shared/include)" >&2
+fi
 
 if [ "$SANITIZE" = 1 ]; then
   # The Verilator models (generated C++ of the RTL, checked bit for bit in the Release pass) are

@@ -100,7 +100,9 @@ constexpr T max_of() {
   t.template set_val<AC_VAL_MAX>();
   return t;
 }
-inline constexpr ac_fixed<1, 0, false> kHalf = from_raw<ac_fixed<1, 0, false>>(1);
+// 1/2 as a one-bit fraction: a function, not a constexpr variable, because ac_types' ac_fixed has
+// no constexpr constructor (the design compiles against both type implementations).
+inline ac_fixed<1, 0, false> half() { return from_raw<ac_fixed<1, 0, false>>(1); }
 }  // namespace detail
 
 // Internal types and constants of sca_allocation() and setup_model(), named here so that the RTL
@@ -259,7 +261,7 @@ FxModelT<Cfg> setup_model(const FxRequestT<Cfg>& r) {
     if (y < y_small) {
       const typename Si::Y2T y2 = y * y;
       const typename Si::Y3T y3 = y2 * y;
-      g = one - y * detail::kHalf + y2 * sixth - y3 * twentyfourth;
+      g = one - y * detail::half() + y2 * sixth - y3 * twentyfourth;
     } else {
       const typename C::InvYT inv_y = fxm::recip<typename C::InvYT>(y);
       g = (one - phi) * inv_y;
@@ -311,9 +313,9 @@ void coords_to_torques(const typename Cfg::TotalT& tt_c, const typename Cfg::Pos
                        typename Cfg::TorqueT t[kWheels]) {
   using Raw = typename C2tTypesT<Cfg>::RawT;
   const typename C2tTypesT<Cfg>::QuarterT q = tt_c * typename C2tTypesT<Cfg>::FourthT(0.25);
-  const Raw fl = q + (b - a - c) * detail::kHalf;
-  const Raw fr = q + (a + b + c) * detail::kHalf;
-  const Raw rl = q + (c - a - b) * detail::kHalf;
+  const Raw fl = q + (b - a - c) * detail::half();
+  const Raw fr = q + (a + b + c) * detail::half();
+  const Raw rl = q + (c - a - b) * detail::half();
   const Raw rr = tt_c - ((fl + fr) + rl);
   const Raw raw[kWheels] = {fl, fr, rl, rr};
   const auto te = from_raw<typename Cfg::TorqueT>(Cfg::te_max_raw);
@@ -371,9 +373,9 @@ void repair(const typename Cfg::TotalT& tt_c, typename Cfg::TorqueT t[kWheels]) 
 template <class Cfg>
 void torques_to_coords(const typename Cfg::TorqueT t[kWheels], typename Cfg::PosT& a,
                        typename Cfg::PosT& b, typename Cfg::PosT& c) {
-  a = ((t[FR] - t[FL]) + (t[RR] - t[RL])) * detail::kHalf;
-  b = ((t[FL] + t[FR]) - (t[RL] + t[RR])) * detail::kHalf;
-  c = ((t[FR] - t[FL]) + (t[RL] - t[RR])) * detail::kHalf;
+  a = ((t[FR] - t[FL]) + (t[RR] - t[RL])) * detail::half();
+  b = ((t[FL] + t[FR]) - (t[RL] + t[RR])) * detail::half();
+  c = ((t[FR] - t[FL]) + (t[RL] - t[RR])) * detail::half();
 }
 
 // Position X (9 coordinates, in place) -> repaired plan; X is rewritten from the repaired plan.

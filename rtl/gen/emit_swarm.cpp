@@ -44,7 +44,7 @@ static_assert(kErrAfterSat >= hls::cfg::pow2(C::ErrT::i_width - 1),
 
 void emit_swarm(SvEmitter& e) {
   // The RTL applies 1/2 and 1/4 as exact rescalings (more fraction bits, same pattern).
-  if (hls::detail::kHalf.to_double() != 0.5 || hls::C2tTypesT<C>::FourthT(0.25).to_double() != 0.25)
+  if (hls::detail::half().to_double() != 0.5 || hls::C2tTypesT<C>::FourthT(0.25).to_double() != 0.25)
     throw std::runtime_error("swarm: the constants 1/2 and 1/4 must be exact (raw 1)");
   e.section("swarm");
   e.comment("evaluator (rtl/swarm/tva_pso_eval.sv)");
@@ -71,7 +71,7 @@ void emit_swarm(SvEmitter& e) {
     e.raw("PatternNeg", 8, negs, "bit 2 k + q: sign q of sign pair k is -1");
   }
   e.int_type<hls::InitTypes::RangeT>("Range", "init_position: R as an integer operand");
-  e.fixed_type<std::remove_const_t<decltype(hls::detail::kHalf)>>(
+  e.fixed_type<decltype(hls::detail::half())>(
       "Half", "the constant 1/2 of the Hadamard basis (raw 1): x 1/2 adds HalfF fraction bits");
   e.fixed_type<hls::C2tTypesT<C>::FourthT>(
       "Fourth", "the constant 1/4 of coords_to_torques (raw 1): x 1/4 adds FourthF fraction bits");

@@ -199,7 +199,14 @@ TEST(AcApi, IntegerPartIsFloorAndConversionsToC) {
   EXPECT_EQ(ll, -5);
   const unsigned long long ull = ac_int<8, false>(200);
   EXPECT_EQ(ull, 200ULL);
-  EXPECT_EQ((ac_int<8, false>(200) * 0.5), 100.0);  // via the implicit conversion, as ac_types
+#if defined(TVA_USE_AC_TYPES)
+  // ac_types: ac_int * double is ambiguous (its integer operator* overloads and the implicit
+  // conversion to double compete); the value goes through to_double() explicitly.
+  EXPECT_EQ((ac_int<8, false>(200).to_double() * 0.5), 100.0);
+#else
+  // The project's types: through the implicit conversion to double.
+  EXPECT_EQ((ac_int<8, false>(200) * 0.5), 100.0);
+#endif
 }
 
 TEST(AcApi, ConstructionFromCIntegersUsesQAndO) {
@@ -211,8 +218,15 @@ TEST(AcApi, ConstructionFromCIntegersUsesQAndO) {
   EXPECT_EQ((ac_fixed<4, 6, true, AC_RND_CONV, AC_WRAP>(10)).to_int(), 8);  // 2.5 LSB -> 2
   EXPECT_EQ((ac_fixed<4, 6, true, AC_TRN, AC_WRAP>(-1)).to_int(), -4);   // floor
   EXPECT_EQ((ac_fixed<8, 8, false>(true)).to_int(), 1);
+#if defined(TVA_USE_AC_TYPES)
+  // ac_types: to_int64() / to_uint64() of an ac_fixed with more than 64 integer bits do not
+  // compile; the integer part's low 64 bits are read as a slice (bits 2 .. 65 here).
+  EXPECT_EQ((ac_fixed<70, 68, true>(LLONG_MIN)).slc<64>(2).to_int64(), LLONG_MIN);
+  EXPECT_EQ((ac_fixed<70, 68, false>(ULLONG_MAX)).slc<64>(2).to_uint64(), ULLONG_MAX);
+#else
   EXPECT_EQ((ac_fixed<70, 68, true>(LLONG_MIN)).to_int64(), LLONG_MIN);
   EXPECT_EQ((ac_fixed<70, 68, false>(ULLONG_MAX)).to_uint64(), ULLONG_MAX);
+#endif
   EXPECT_EQ((ac_fixed<8, 4, true, AC_TRN, AC_SAT>(ac_int<10, false>(9))).to_double(), 7.9375);
 }
 

@@ -17,6 +17,12 @@ namespace {
 
 using acref::Big;
 
+#if defined(TVA_USE_AC_TYPES)
+constexpr bool kRealAcTypes = true;   // built against the real ac_types headers
+#else
+constexpr bool kRealAcTypes = false;  // the project's types (hls/types)
+#endif
+
 struct Tally {
   long long checked = 0;
   int failures = 0;
@@ -158,11 +164,15 @@ void wide_bits(Tally& tally, std::mt19937_64& rng, int n) {
     Big flipped = v;
     flipped.set_bit(bi, !v.bit(bi));
     TVA_CHECK_BIG(acref::big_of(b), flipped.wrap(W, S), "bit write " << bi << " of " << v.hex());
-    // integer part: floor(value), low 64 bits
+    // integer part: floor(value), low 64 bits. ac_types does not compile to_int64() /
+    // to_uint64() / to_int() of a type with more than 64 integer bits: there only the
+    // project's types are checked for such a type.
     const Big ip = F >= 0 ? (v >> F) : (v << -F);
-    TVA_CHECK_BIG(Big::from_u64(a.to_uint64()), ip.wrap(64, false), "to_uint64 of " << v.hex());
-    TVA_CHECK_BIG(Big(a.to_int64()), ip.wrap(64, true), "to_int64 of " << v.hex());
-    TVA_CHECK_BIG(Big(a.to_int()), ip.wrap(32, true), "to_int of " << v.hex());
+    if constexpr (!kRealAcTypes || W - F <= 64) {
+      TVA_CHECK_BIG(Big::from_u64(a.to_uint64()), ip.wrap(64, false), "to_uint64 of " << v.hex());
+      TVA_CHECK_BIG(Big(a.to_int64()), ip.wrap(64, true), "to_int64 of " << v.hex());
+      TVA_CHECK_BIG(Big(a.to_int()), ip.wrap(32, true), "to_int of " << v.hex());
+    }
   }
 }
 

@@ -92,8 +92,24 @@ std::int64_t value_of(std::uint64_t raw, const l::WireField& f) {
   return static_cast<std::int64_t>((raw ^ m) - m);
 }
 
-FxRequest random_request(std::mt19937_64& rng, const std::vector<FieldRef>& fs) {
+// A request with every field zero, each member assigned: a default-constructed ac_fixed is
+// uninitialised in ac_types (the project's types zero it).
+FxRequest zero_request() {
   FxRequest q;
+  for (int i = 0; i < tva::kWheels; ++i) {
+    q.kappa[i] = 0;
+    q.fz[i] = 0;
+    q.t_prev[i] = 0;
+  }
+  q.mu = 0;
+  q.v = 0;
+  q.mz_ref = 0;
+  q.tt = 0;
+  return q;
+}
+
+FxRequest random_request(std::mt19937_64& rng, const std::vector<FieldRef>& fs) {
+  FxRequest q = zero_request();
   for (const auto& fr : fs) {
     const Range r = wire_range(fr.f);
     fr.set(q, fr.index, r.lo + static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(r.hi - r.lo + 1)));
@@ -123,8 +139,11 @@ TEST(LinkWire, RequestFieldWidthsMatchTheProtocolTable) {
   EXPECT_EQ(l::kTotalField.bits, 20);
   EXPECT_TRUE(l::kKappaField.is_signed && l::kMzRefField.is_signed && l::kTotalField.is_signed);
   EXPECT_FALSE(l::kFzField.is_signed || l::kMuField.is_signed || l::kSpeedField.is_signed);
-  EXPECT_EQ(l::kKappaField.type_width, C::KappaT::width);
-  EXPECT_EQ(l::kTotalField.type_width, C::TotalT::width);
+  // ac_types declares ac_fixed<>::width without defining it: EXPECT_EQ binds a reference, so
+  // the width is copied into a value first (the project's types define it).
+  constexpr int kappa_width = C::KappaT::width, total_width = C::TotalT::width;
+  EXPECT_EQ(l::kKappaField.type_width, kappa_width);
+  EXPECT_EQ(l::kTotalField.type_width, total_width);
   EXPECT_EQ(l::kRequestBits, 199);
   EXPECT_EQ(l::kRequestPayloadBytes, 25);
 }
@@ -133,7 +152,7 @@ TEST(LinkWire, EveryRequestBitLandsAtItsOffsetLsbFirst) {
   const auto fs = fields();
   for (const auto& fr : fs) {
     for (int j = 0; j < fr.f.bits; ++j) {
-      FxRequest q;  // all zero
+      FxRequest q = zero_request();
       // The wire pattern with only bit j set: 2^j, or for a signed field's top bit the minimum.
       const bool sign_bit = fr.f.is_signed && j == fr.f.bits - 1;
       fr.set(q, fr.index, sign_bit ? wire_range(fr.f).lo : (std::int64_t{1} << j));
@@ -146,11 +165,11 @@ TEST(LinkWire, EveryRequestBitLandsAtItsOffsetLsbFirst) {
   }
   // Spot check of the byte order with hand-computed bytes: kappa[1] = 1 LSB is payload bit 15,
   // byte 1 bit 7; tt = -1 fills the last 20 bits 179..198 (byte 22 bits 3.., 23, 24 bits 0..6).
-  FxRequest q;
+  FxRequest q = zero_request();
   q.kappa[1] = from_raw<C::KappaT>(1);
   l::RequestPayload p = l::pack_request(q);
   EXPECT_EQ(p[1], 0x80);
-  q = FxRequest{};
+  q = zero_request();
   q.tt = from_raw<C::TotalT>(-1);
   p = l::pack_request(q);
   EXPECT_EQ(p[22], 0xF8);
@@ -188,7 +207,7 @@ TEST(LinkWire, SaturationAtAndBeyondEveryRangeEdge) {
     if (w.hi < t.hi) vals.push_back(w.hi + 1);
     if (fr.f.is_signed) vals.push_back(-1);
     for (const std::int64_t v : vals) {
-      FxRequest q;
+      FxRequest q = zero_request();  // every other field zero (see zero_request)
       fr.set(q, fr.index, v);
       const FxRequest o = l::on_wire(q);
       const std::int64_t want = v < w.lo ? w.lo : (v > w.hi ? w.hi : v);
@@ -211,7 +230,7 @@ TEST(LinkWire, SaturationAtAndBeyondEveryRangeEdge) {
   EXPECT_GT(saturated, 40);
   EXPECT_GT(checked, 100);
   // Physical values: the wire edges are what protocol.hpp states.
-  FxRequest q;
+  FxRequest q = zero_request();
   q.kappa[0] = C::KappaT(0.3);
   q.fz[0] = C::FzT(9000.0);
   q.mu = C::MuT(2.5);
