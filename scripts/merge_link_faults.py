@@ -17,6 +17,9 @@ from pathlib import Path
 
 from report_sections import Report
 
+sys.path.insert(0, str(Path(__file__).resolve().parent / "campaign"))
+from tva_campaign import result_wall_s  # noqa: E402
+
 MARK = "## Serial link under faults"
 SUM_KEYS = ["random_bytes", "corrupted_frames", "good_requests", "solved", "refused", "unanswered",
             "unexpected_replies", "torque_mismatches", "clocks", "wall_s"]
@@ -78,10 +81,10 @@ def main(argv=None):
             with open(p) as f:
                 part = json.load(f)
             if "result" in part and "params" in part:  # a campaign result file
-                timing = Path(p).resolve().parent.parent / "timing" / Path(p).name
+                wall = result_wall_s(Path(p))
                 part = dict(part["result"])
-                if timing.exists():
-                    part["wall_s"] = json.loads(timing.read_text())["wall_s"]
+                if wall is not None:
+                    part["wall_s"] = wall
             parts.append(part)
     except (OSError, ValueError) as e:
         print(f"merge_link_faults.py: {e}", file=sys.stderr)

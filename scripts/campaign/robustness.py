@@ -115,16 +115,15 @@ def main(argv=None) -> int:
     ap.add_argument("--out", required=True, help="the campaign's result folder")
     ap.add_argument("--report", metavar="DIR", help="also into DIR/report.json and report.md")
     a = ap.parse_args(argv)
+    out = Path(a.out)
     try:
-        runs = tva_campaign.expand(tva_campaign.load_campaign(Path(a.campaign)))
+        results = tva_campaign.finished_results(Path(a.campaign), out)
+    except tva_campaign.MissingResults as e:
+        sys.stderr.write(f"robustness: {e}\n")
+        return 1
     except tva_campaign.CampaignError as e:
         sys.stderr.write(f"robustness: {e}\n")
         return 2
-    out = Path(a.out)
-    results = tva_campaign.load_results(out, runs)
-    if len(results) < len(runs):
-        sys.stderr.write(f"robustness: {len(runs) - len(results)} of {len(runs)} runs have no result yet\n")
-        return 1
     summary, by = summarise(results)
     (out / "robustness.json").write_text(json.dumps(summary, indent=1) + "\n")
     plotted = plot(by, out / "robustness.png")

@@ -126,17 +126,15 @@ def main(argv=None) -> int:
     ap.add_argument("--profile", default="default",
                     help="the campaign's profile that was run (full: every scenario)")
     a = ap.parse_args(argv)
+    out = Path(a.out)
     try:
-        runs = tva_campaign.expand(tva_campaign.load_campaign(Path(a.campaign)), a.profile)
+        results = tva_campaign.finished_results(Path(a.campaign), out, a.profile)
+    except tva_campaign.MissingResults as e:
+        sys.stderr.write(f"table2: {e}\n")
+        return 1
     except tva_campaign.CampaignError as e:
         sys.stderr.write(f"table2: {e}\n")
         return 2
-    out = Path(a.out)
-    results = tva_campaign.load_results(out, runs)
-    if len(results) < len(runs):
-        sys.stderr.write(f"table2: {len(runs) - len(results)} of {len(runs)} runs have no result "
-                         f"yet (run the campaign first)\n")
-        return 1
     t = table2(results)
     (out / "table2.json").write_text(json.dumps(t, indent=1) + "\n")
     (out / "table2.md").write_text(markdown(t))

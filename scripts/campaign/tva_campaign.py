@@ -88,6 +88,10 @@ class CampaignError(Exception):
     pass
 
 
+class MissingResults(CampaignError):
+    """Some runs of the campaign have no result yet."""
+
+
 # ------------------------------------------------------------------------------------------ expand
 def _sample_value(rng: random.Random, key: str, spec) -> float:
     if not isinstance(spec, dict) or "lo" not in spec or "hi" not in spec:
@@ -390,6 +394,25 @@ def load_results(out: Path, runs: list[dict]) -> list[dict]:
         if f.exists():
             res.append(json.loads(f.read_text()))
     return res
+
+
+def finished_results(campaign: Path, out: Path, profile: str = "default") -> list[dict]:
+    """Every result of a campaign's runs in `profile`; MissingResults if one has none yet."""
+    runs = expand(load_campaign(campaign), profile)
+    res = load_results(out, runs)
+    if len(res) < len(runs):
+        raise MissingResults(f"{len(runs) - len(res)} of {len(runs)} runs have no result yet "
+                            "(run the campaign first)")
+    return res
+
+
+def result_wall_s(result_file: Path) -> float | None:
+    """The wall time of a result file's run (timing/<id>.json beside runs/), if it has one."""
+    t = Path(result_file).resolve().parent.parent / "timing" / Path(result_file).name
+    try:
+        return float(json.loads(t.read_text())["wall_s"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
 
 
 def merge(out: Path, runs: list[dict]) -> dict:

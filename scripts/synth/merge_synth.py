@@ -20,7 +20,9 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "campaign"))
 from report_sections import Report  # noqa: E402
+from tva_campaign import result_wall_s  # noqa: E402
 
 MARK_SYN = "## Synthesis (Yosys)"
 MARK_PAPER = "## Against the paper (Table 3)"
@@ -40,10 +42,9 @@ def load_table(path, what):
     d = load(path, what)
     if isinstance(d, dict) and "result" in d and "params" in d:
         table = dict(d["result"])
-        timing = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(path))), "timing",
-                              os.path.basename(path))
-        if os.path.exists(timing):
-            table["wall_s"] = load(timing, "timing")["wall_s"]
+        wall = result_wall_s(path)
+        if wall is not None:
+            table["wall_s"] = wall
         return table
     return d
 

@@ -23,6 +23,8 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts" / "campaign"))
+from tva_campaign import result_wall_s  # noqa: E402
 PROGRAM = "tva_wordlength_sweep"
 # The columns of sweep.csv, as the rows of --json name them.
 INT_KEYS = ["slip_frac_bits", "coef_width", "requests"]
@@ -57,14 +59,6 @@ def run_files(paths):
 
 def is_number(v):
     return isinstance(v, (int, float)) and not isinstance(v, bool)
-
-
-def run_wall_s(path):
-    t = path.parent.parent / "timing" / path.name
-    try:
-        return float(json.loads(t.read_text())["wall_s"])
-    except (OSError, ValueError, KeyError, TypeError):
-        return None
 
 
 def read_run(path, explicit):
@@ -110,7 +104,7 @@ def read_run(path, explicit):
         if "wall_s" in r and not is_number(r["wall_s"]):
             raise MergeError(f"{where}: 'wall_s' is not a number")
     if "params" in data and len(rows) == 1 and "wall_s" not in rows[0]:
-        w = run_wall_s(path)
+        w = result_wall_s(path)
         if w is not None:
             rows[0]["wall_s"] = w
     return result
