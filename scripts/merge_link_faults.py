@@ -41,8 +41,8 @@ def plot_link(rep, directory):
     for i, r in enumerate(rates):
         req, solve, resp = r["frame_time_us"], r["solve_us"], r["response_frame_time_us"]
         meas = r.get("loop_latency_us", req + resp)
-        # the response header overlaps the solve: what is left of the solve after 3 characters
-        wait = max(0.0, solve - r["header_bytes"] * r["char_time_us"])
+        # the response's first bytes (header, then STATUS) overlap the solve: what is left of it
+        wait = max(0.0, solve - r.get("bytes_during_solve", r["header_bytes"]) * r["char_time_us"])
         ax.barh(i, req, color="#4477aa", label="request frame" if i == 0 else None)
         ax.barh(i, wait, left=req, color="#ee6677", label="solve not hidden" if i == 0 else None)
         ax.barh(i, resp, left=req + wait, color="#228833", label="response frame" if i == 0 else None)
@@ -58,8 +58,12 @@ def plot_link(rep, directory):
     ax.text(period * 0.95, -0.45, f"control period {period / 1000:g} ms", ha="right", va="bottom",
             fontsize=8)
     ax.axvline(500, color="grey", lw=0.8, ls=":")
+    for i, r in enumerate(rates):
+        if "frames_time_us" in r:
+            ax.plot([r["frames_time_us"]] * 2, [i - 0.4, i + 0.4], color="k", lw=1.2,
+                    label="character-time limit (both frames)" if i == 0 else None)
     ax.set_xlabel("time from the first request bit [us] (log)")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=3, fontsize=7, frameon=False)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=4, fontsize=7, frameon=False)
     ax.set_title("Loop latency over the serial link: 8N1, request 30 B, response 15 B", fontsize=9)
     fig.tight_layout()
     path = f"{directory}/plot_link.png"

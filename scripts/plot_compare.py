@@ -159,9 +159,11 @@ def link_rows(report):
         char = num(r, "char_time_us")
         if char is None and num(r, "request_bytes"):
             char = req / num(r, "request_bytes")
-        hdr = num(r, "header_bytes")
-        # The board sends the response header while the solve runs: the response frame starts
-        # when the solve ends or when the header is out, whichever is later.
+        hdr = num(r, "bytes_during_solve")
+        if hdr is None:
+            hdr = num(r, "header_bytes")
+        # The board sends the response header and STATUS while the solve runs: the rest of the
+        # response starts when the solve ends or when they are out, whichever is later.
         overlap = min(solve, hdr * char) if char is not None and hdr is not None else 0.0
         rows.append({"label": f"{baud:,.0f} baud", "req": req, "solve": solve, "resp": resp,
                      "overlap": overlap, "meas": num(r, "loop_latency_us"), "baud": baud,

@@ -88,9 +88,14 @@ namespace {
 
 Json link_rate_json(long long baud, const std::vector<link::LinkStats>& runs) {
   namespace hl = hls::link;
-  const double char_us = 1e6 * hl::kBitsPerChar / static_cast<double>(baud);
+  // The board's UART runs at 50 MHz / clocks_per_bit(baud), the host's at the same rate (the
+  // line model): one character takes kBitsPerChar of those bits.
+  const int cpb = hl::clocks_per_bit(baud);
+  const double char_us = 1e6 * hl::kBitsPerChar * cpb / static_cast<double>(hl::kBoardClockHz);
   Json j = Json::object();
   j["baud"] = static_cast<double>(baud);
+  j["clocks_per_bit"] = cpb;
+  j["baud_actual"] = static_cast<double>(hl::kBoardClockHz) / cpb;
   j["request_bytes"] = hl::kRequestFrameBytes;
   j["request_bytes_with_tprev"] = hl::kRequestTprevFrameBytes;
   j["response_bytes"] = hl::kResponseFrameBytes;
@@ -98,7 +103,10 @@ Json link_rate_json(long long baud, const std::vector<link::LinkStats>& runs) {
   j["response_frame_time_us"] = hl::kResponseFrameBytes * char_us;
   j["solve_us"] = 1e6 * hls::solve_cycles() / static_cast<double>(hl::kBoardClockHz);
   j["header_bytes"] = hl::kHeaderBytes;
+  j["bytes_during_solve"] = hl::kBytesDuringSolve;
   j["char_time_us"] = char_us;
+  // The character-time limit of one loop: both frames back to back, nothing else.
+  j["frames_time_us"] = (hl::kRequestFrameBytes + hl::kResponseFrameBytes) * char_us;
   j["control_period_us"] = 1e6 * MpcConfig{}.ts;
   double lo = 0, hi = 0, sum = 0;
   std::uint64_t n = 0;
@@ -128,16 +136,22 @@ Json link_section(const std::vector<link::LinkStats>& fast, const Json& fast_run
   namespace hl = hls::link;
   Json j = link_rate_json(hl::kBaudFast, fast);
   j["runs"] = fast_runs;
-  // 115,200 baud: the first 0.3 s of the mu = 0.3 run (30 exchanges) measure the latency.
+  // 115,200 baud: the first 0.3 s of the mu = 0.3 run (30 exchanges) measure the latency (the
+  // first, long request among them).
   Scenario sc = scenario_by_name("dlc_mu0.3_60kmh");
   Scenario slow_sc = sc;
   slow_sc.duration = 0.3;
   auto slow = make_link_allocator(hl::kBaudSlow);
   run_with(slow_sc, *slow, ControlParams{}, false,
            [&](int k, int n) { progress("link 115200 baud", k, n); });
+  // 3,000,000 baud (the board's third baud setting, 17 clocks per bit: 2.94 Mbaud), the same way.
+  auto bringup = make_link_allocator(hl::kBaudBringUp);
+  run_with(slow_sc, *bringup, ControlParams{}, false,
+           [&](int k, int n) { progress("link 3000000 baud", k, n); });
   Json rates = Json::array();
   rates.push_back(link_rate_json(hl::kBaudSlow, {slow->stats()}));
   rates.push_back(link_rate_json(hl::kBaudFast, fast));
+  rates.push_back(link_rate_json(hl::kBaudBringUp, {bringup->stats()}));
   j["rates"] = rates;
   // Bit errors at 1e-4 in both directions, in the critical driving condition (the slip penalty
   // acting, a lost answer replaced by sca's allocation, which spins wheels there).

@@ -68,23 +68,25 @@ struct MpcConfig {
 //   32 x 32 ones.)
 // Low inertia and a tight velocity clamp suit this convex cost with good warm starts; c2 > c1
 // pulls harder to the global best.
-// CHOSEN 16 x 34 + 30 pattern iterations from 48 Nm: the same 1,040 evaluations as 16 x 64,
-// hence the same cycles. The swarm finds the basin; the pattern search (pso.hpp SPECIFICATION)
-// then walks along the single-pair torque transfers, the directions in which the swarm's noise
-// hides: where the slip penalty acts its dead zone makes the cost's valley narrow along one
-// wheel's torque and flat along the others, and the torque-rate index J3e of eq. (28)
-// integrates any noise left in the plan squared over 1,500 steps. Measured J3e over mpc_exact
-// (dlc_mu0.3_60kmh_grip / dlc_mu0.3_60kmh / dlc_mu0.8_80kmh): 16 x 64 without the pattern
-// search +1,710 % / +0.8 % / +1.6 %; 16 x 40 + 24 from 32 Nm +7.5 % / +1.1 % / +1.2 %, from
-// 48 Nm +3.6 % / +2.0 % / +2.1 %; 16 x 34 + 30 from 48 Nm +2.3 % / +0.4 % / +0.5 % (chosen;
-// dlc_mu0.3_60kmh_traction, where wheels spin: +7.0 %; the report's quality sections give the
-// current figures). On the 1,500 requests of mpc_golden's grip run the chosen setting's gap
-// is p99 0.0006 % (16 x 64: 0.17 %), on the traction run's 0.0009 %. The
-// step halves 9 times, from 48 Nm to 0.094 Nm, every size exactly on the fixed-point
-// coordinate grid (hls/alloc/config.hpp asserts it).
-// Hardware budget: the synchronous swarm waits at the end of every iteration for its last
-// particle to leave the pipelined cost evaluator, so a solve takes (I + N + 1) (P T + L) cycles
-// for an initiation interval T and a pipeline latency L (hls/alloc/cycle_model.hpp).
+// CHOSEN 16 x (1 + 34 + 30): 34 swarm moves, then 30 pattern iterations from 48 Nm, 1,040
+// evaluations. The swarm finds the basin; the pattern search (pso.hpp SPECIFICATION) then walks
+// along the single-pair torque transfers, the directions in which the swarm's noise hides: where
+// the slip penalty acts its dead zone makes the cost's valley narrow along one wheel's torque
+// and flat along the others, and the torque-rate index J3e of eq. (28) integrates any noise left
+// in the plan squared over 1,500 steps. That index decides the swarm's size: on dlc_mu0.3_60kmh
+// the formulation's own optimum (mpc_exact) beats sca's J3e by only 1.7 % (745,494 against
+// 758,607), so the PSO's plans must be that close to the optimum step after step. Measured J3e of
+// mpc_golden there (G = 4): 16 x (1 + 34 + 30) 746,526 (chosen); 8 x (1 + 34 + 30) 758,355;
+// 8 x (1 + 22 + 20) 836,019; 8 x (1 + 16 + 14) 1,040,700; 16 x (1 + 12 + 10) 1,043,550: below
+// about 1,000 evaluations mpc_golden loses J3e to sca (tests/tb LowFriction.MpcGoldenBeatsSca).
+// The cost gap to the exact optimum, p99 over mpc_golden's 1,500 closed-loop requests of
+// dlc_mu0.3_60kmh | of the critical dlc_mu0.3_60kmh_traction: 16 x (1 + 34 + 30) 0.0013 % |
+// 0.0009 % (G = 0: 0.0015 % | 0.0009 %); 8 x (1 + 22 + 20) 0.052 % | 0.047 %. A solve of 1,040
+// evaluations at 6 clocks each (hls/alloc/config.hpp eval_interval) is 6,240 clocks of
+// evaluator: README.md's DECISION on the cycles. report.json "design_space" gives the current
+// figures with the Yosys resources of each point; the step halves 9 times, from 48 Nm to
+// 0.094 Nm, every size exactly on the fixed-point coordinate grid (hls/alloc/config.hpp asserts
+// it).
 // P is a power of two (addressing, reductions).
 struct PsoConfig {
   int particles = 16;
@@ -94,10 +96,20 @@ struct PsoConfig {
   double c2 = 1.8;              // social acceleration
   double vmax_frac = 0.05;      // velocity clamp as a fraction of each dimension's range (4 Te_max)
   std::uint64_t seed = 0x5eed2015;
-  // Pattern search after the swarm (pso.hpp SPECIFICATION): 16 x (34 + 30 + 1) = 1040 evaluations.
+  // Pattern search after the swarm (pso.hpp SPECIFICATION): P (I + N + 1) evaluations a solve.
   int pattern_iterations = 30;       // N
   double pattern_step = 48.0;        // first step delta_0 [Nm]
   int pattern_level_iterations = 3;  // K: iterations per step size, then the step halves
+  // G: the global best an evaluation's move sees (pso.hpp SPECIFICATION). G >= 1: the best of
+  // all evaluations committed G or more evaluations before it (a running gbest, no wait at the
+  // end of an iteration); G = 0: the gbest of the end of the previous iteration (synchronous).
+  // DECISION: G = 4, the hardware's: its evaluator (rtl/swarm/tva_pso_eval.sv) takes a particle
+  // every T = 6 clocks and returns its cost L = 14 clocks after its last slice, so a result
+  // reaches the gbest register before the move ceil((T + L) / T) = 4 particles later reads it
+  // (hls/alloc/config.hpp asserts the two agree). The synchronous gbest would cost L clocks of
+  // an empty pipeline per iteration (cycle_model.hpp); its PSO quality is reported beside this
+  // one in report.json "design_space".
+  int gbest_delay = 4;
 };
 
 // Reference solver (golden/alloc/exact.hpp): NLopt SLSQP with restarts.

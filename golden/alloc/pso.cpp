@@ -51,6 +51,11 @@ Pso::Pso(const VehicleParams& p, const PsoConfig& c) : p_(p), c_(c), sca_(p) {
         "PsoConfig: pattern_iterations must be >= 0, pattern_level_iterations >= 1 and "
         "pattern_step positive and finite");
   }
+  if (c.gbest_delay < 0 || c.gbest_delay > c.particles) {
+    throw std::invalid_argument("PsoConfig.gbest_delay = " + std::to_string(c.gbest_delay) +
+                                " must be in 0 .. particles (" + std::to_string(c.particles) +
+                                "): a particle's next move needs its own last result");
+  }
   if (!std::isfinite(c.inertia) || !std::isfinite(c.c1) || !std::isfinite(c.c2) ||
       !(c.vmax_frac > 0.0) || !std::isfinite(c.vmax_frac)) {
     throw std::invalid_argument(
@@ -90,59 +95,58 @@ PsoResult Pso::solve(const MpcModel& m, const std::optional<Plan>& previous,
   for (int k = 0; k < kPsoWarmParticles && k < np; ++k) {
     if (warm[k]) sw[k].x = plan_to_position(*warm[k]);
   }
+  // Evaluations e = it P + p in order; each commits at once (pbest, then the running gbest). The
+  // move of evaluation e reads the gbest position `seen`: with G >= 1 the running gbest after
+  // the commit of e - G (ring[e mod G], written by that commit and overwritten only by e's);
+  // with G = 0 the running gbest at the end of the previous iteration.
+  const int gd = c_.gbest_delay;
+  std::vector<PsoPosition> ring(static_cast<std::size_t>(std::max(gd, 1)));
+  PsoPosition gx{}, gx_sync{};
+  Plan gu{};
+  double fg = std::numeric_limits<double>::infinity();
   int evals = 0;
+  auto commit = [&](Particle& q, bool first) {
+    if (first || q.f < q.fb) {
+      q.fb = q.f;
+      q.xb = q.x;
+      q.ub = q.u;
+      if (evals == 0 || q.fb < fg) {  // the first evaluation, then strictly smaller
+        fg = q.fb;
+        gx = q.xb;
+        gu = q.ub;
+      }
+    }
+    if (gd > 0) ring[static_cast<std::size_t>(evals % gd)] = gx;
+    ++evals;
+  };
+  auto seen = [&]() -> const PsoPosition& {
+    return gd > 0 ? ring[static_cast<std::size_t>(evals % gd)] : gx_sync;
+  };
   for (auto& q : sw) {
     q.u = repair_position(q.x, tt, te);
     q.f = m.cost(q.u);
-    ++evals;
-    q.xb = q.x;
-    q.ub = q.u;
-    q.fb = q.f;
+    commit(q, true);
   }
-  int g = 0;
-  double fg = std::numeric_limits<double>::infinity();
-  auto update_gbest = [&] {
-    for (int p = 0; p < np; ++p) {
-      if (sw[p].fb < fg) {
-        fg = sw[p].fb;
-        g = p;
-      }
-    }
-  };
-  update_gbest();
-  PsoPosition gx = sw[g].xb;
-  Plan gu = sw[g].ub;
+  gx_sync = gx;
   if (trace) trace(0, fg, gx, gu);
-  // After an iteration's evaluations: personal bests, then the global best.
-  auto update_bests = [&] {
-    for (auto& q : sw) {
-      if (q.f < q.fb) {
-        q.fb = q.f;
-        q.xb = q.x;
-        q.ub = q.u;
-      }
-    }
-    update_gbest();
-    gx = sw[g].xb;
-    gu = sw[g].ub;
-  };
 
   for (int it = 1; it <= c_.iterations; ++it) {
     for (auto& q : sw) {
+      const PsoPosition& xg = seen();
       for (int d = 0; d < kPsoDims; ++d) {
         const std::uint32_t w = lanes_[d].next();
         const double r1 = rng_hi16(w), r2 = rng_lo16(w);
         double v = c_.inertia * q.v[d] + c_.c1 * r1 * (q.xb[d] - q.x[d]) +
-                   c_.c2 * r2 * (gx[d] - q.x[d]);
+                   c_.c2 * r2 * (xg[d] - q.x[d]);
         v = std::clamp(v, -vmax, vmax);
         q.v[d] = v;
         q.x[d] = std::clamp(q.x[d] + v, lo, hi);
       }
       q.u = repair_position(q.x, tt, te);
       q.f = m.cost(q.u);
-      ++evals;
+      commit(q, false);
     }
-    update_bests();
+    gx_sync = gx;
     if (trace) trace(it, fg, gx, gu);
   }
 
@@ -154,7 +158,7 @@ PsoResult Pso::solve(const MpcModel& m, const std::optional<Plan>& previous,
       for (auto& lane : lanes_) (void)lane.next();
       const int j = cand / kPatternMovesPerStep, k = cand % kPatternMovesPerStep;
       cand = (cand + 1) % kPatternMoves;
-      q.x = gx;
+      q.x = seen();
       q.v.fill(0.0);
       for (int e = 0; e < 2; ++e) {
         const int d = 3 * j + kPatternPairs[k / 4][e];
@@ -163,9 +167,9 @@ PsoResult Pso::solve(const MpcModel& m, const std::optional<Plan>& previous,
       }
       q.u = repair_position(q.x, tt, te);
       q.f = m.cost(q.u);
-      ++evals;
+      commit(q, false);
     }
-    update_bests();
+    gx_sync = gx;
     if (trace) trace(c_.iterations + 1 + n, fg, gx, gu);
   }
   return {gu, gx, fg, evals};

@@ -3,7 +3,7 @@
 //
 // ======================================= SPECIFICATION =======================================
 // Sizes. P = PsoConfig::particles, I = PsoConfig::iterations, N = PsoConfig::pattern_iterations,
-// K = PsoConfig::pattern_level_iterations (all fixed per build), D = 9
+// K = PsoConfig::pattern_level_iterations, G = PsoConfig::gbest_delay (all fixed per build), D = 9
 // coordinates (kPsoDims): lanes d = 3j + {0, 1, 2} are (a, b, c) of horizon step j = 0..2 in the
 // Hadamard basis of torque_space.hpp. Te = VehicleParams::te_max. Every loop bound below is a
 // constant; nothing depends on the data except comparisons and clamps.
@@ -42,17 +42,24 @@
 //       a warm-start plan enters through X = torques_to_coords(plan) per step, then the repair
 //       (which also moves its sum to this request's Tt_c).
 //     repair X_p; V_p = 0; f_p = J(T_p).
-//   pbest_p = X_p, fbest_p = f_p for all p; then gbest = the first p with the smallest fbest_p
-//   (scan p = 0..P-1, replace only on a strictly smaller value).
+//   commit (below) with pbest_p = X_p, fbest_p = f_p unconditionally.
 //   trace(0, gbest).
-// Iterations it = 1..I (synchronous: gbest is the one from the end of iteration it-1):
+// Evaluations are numbered e = it P + p (it = 0 .. I+N, p = 0..P-1) and commit in that order,
+// each before the next evaluation: if f_p < fbest_p (iteration 0: always), pbest_p = X_p,
+// fbest_p = f_p, and then if e = 0 or fbest_p < f_gbest, gbest = pbest_p (the running global
+// best; ties keep the earlier). The gbest position a move of evaluation e sees, xg(e), is, with
+// G = PsoConfig::gbest_delay:
+//   G >= 1: the running gbest right after the commit of evaluation e - G (delayed: the
+//           hardware's pipeline returns a cost G particles after the particle entered, and the
+//           next particles do not wait for it);
+//   G = 0:  the running gbest at the end of iteration it - 1 (synchronous).
+//   (0 <= G <= P, so a particle's own previous result is always committed before its move.)
+// Iterations it = 1..I:
 //   for p = 0..P-1:
 //     for d = 0..8 (word of lane d -> r1, r2):
-//       V = w V + c1 r1 (pbest_p[d] - X) + c2 r2 (gbest[d] - X)     (evaluated left to right)
+//       V = w V + c1 r1 (pbest_p[d] - X) + c2 r2 (xg(e)[d] - X)     (evaluated left to right)
 //       V = clamp(V, -vmax, vmax);  X = clamp(X + V, lo, hi)
-//     repair X_p (V is not changed by the repair); f_p = J(T_p)
-//   after the whole swarm: for p = 0..P-1: if f_p < fbest_p: pbest_p = X_p, fbest_p = f_p
-//   then for p = 0..P-1: if fbest_p < f_gbest: gbest = pbest_p (ties keep the earlier)
+//     repair X_p (V is not changed by the repair); f_p = J(T_p); commit
 //   trace(it, gbest).
 // Pattern search, iterations it = I+1..I+N (n = it - I - 1 = 0..N-1), around the global best:
 //   step size delta = pattern_step 2^-floor(n / K) [Nm]
@@ -60,14 +67,15 @@
 //   from 35 to 0, continuing across iterations) names a move of one horizon step:
 //     j = c / 12 (the step), k = c mod 12,
 //     (d1, d2) = kPatternPairs[k / 4], (s1, s2) = kPatternSigns[k % 4]
-//   for p = 0..P-1: every lane draws its word (unused); X_p = gbest; X_p[3j + d1] += s1 delta;
+//   for p = 0..P-1: every lane draws its word (unused); X_p = xg(e); X_p[3j + d1] += s1 delta;
 //     X_p[3j + d2] += s2 delta; X_p = clamp(X_p, lo, hi); V_p[d] = the offset added to
 //     coordinate d (s delta or 0; no later move reads it); c = (c + 1) mod 36;
-//     repair X_p; f_p = J(T_p)
-//   then pbest and gbest exactly as after a swarm iteration; trace(it, gbest).
+//     repair X_p; f_p = J(T_p); commit
+//   trace(it, gbest).
 //   Each of the 12 moves of a step is the transfer of delta between two wheels, the sum kept:
-//   (+a, +b) moves delta from RL to FR (torque_space.hpp). The best of the P candidates becomes
-//   the next base (a Jacobi step of a compass search over the 36 single-pair transfers).
+//   (+a, +b) moves delta from RL to FR (torque_space.hpp). A better candidate becomes the base
+//   of the candidates G evaluations later (G = 0: the best of an iteration's P candidates
+//   becomes the next iteration's base, a Jacobi step of a compass search over the 36 transfers).
 // Result: the repaired plan of gbest, its cost, and evaluations = P (I + N + 1) (one per
 // particle per iteration, the initial swarm included).
 // ==============================================================================================
@@ -109,7 +117,8 @@ using PsoTrace = std::function<void(int it, double cost, const PsoPosition& x, c
 class Pso {
  public:
   // Throws std::invalid_argument for particles < 1, iterations < 0, pattern_iterations < 0,
-  // pattern_level_iterations < 1, a pattern step not positive, or non-finite coefficients.
+  // pattern_level_iterations < 1, a pattern step not positive, gbest_delay outside 0..particles,
+  // or non-finite coefficients.
   Pso(const VehicleParams& p, const PsoConfig& c);
   // Reseeds the nine lanes from PsoConfig::seed.
   void reseed();

@@ -40,6 +40,7 @@ QualityReport evaluate_quality(const std::vector<AllocRequest>& requests, const 
   q.particles = pc.particles;
   q.iterations = pc.iterations;
   q.pattern_iterations = pc.pattern_iterations;
+  q.gbest_delay = pc.gbest_delay;
   std::vector<double> gaps, ctrl;
   for (std::size_t k = 0; k < requests.size(); ++k) {
     const MpcModel m(requests[k], p, mc);
@@ -74,6 +75,7 @@ std::vector<QualityField> quality_fields(const QualityReport& q) {
       {"particles", static_cast<double>(q.particles), true},
       {"iterations", static_cast<double>(q.iterations), true},
       {"pattern_iterations", static_cast<double>(q.pattern_iterations), true},
+      {"gbest_delay", static_cast<double>(q.gbest_delay), true},
       {"evaluations_per_solve", static_cast<double>(q.evaluations_per_solve), true},
       {"pso_gap_median_pct", q.gap_median_pct, false},
       {"pso_gap_p99_pct", q.gap_p99_pct, false},

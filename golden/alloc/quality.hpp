@@ -32,7 +32,7 @@ struct QualityInstance {
 
 struct QualityReport {
   std::size_t instances = 0;
-  int particles = 0, iterations = 0, pattern_iterations = 0, evaluations_per_solve = 0;
+  int particles = 0, iterations = 0, pattern_iterations = 0, gbest_delay = 0, evaluations_per_solve = 0;
   double gap_median_pct = 0.0, gap_p99_pct = 0.0;
   double gap_ctrl_median_pct = 0.0, gap_ctrl_p99_pct = 0.0;
   double gap_max_pct = 0.0, gap_ctrl_max_pct = 0.0;

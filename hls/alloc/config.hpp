@@ -407,8 +407,20 @@ struct FxConfigT {
   // alone); two clocks per step halves the evaluator's per-step multipliers. The second wheel
   // pair of the last step comes one clock after the first, and the cost's weight products and
   // terminal squares share units over a particle's last clocks, so L is 14: a solve takes
-  // setup_cycles() + (I + N + 1) (P T + L) + 2 cycles (cycle_model.hpp solve_cycles()).
+  // setup_cycles() + (I + N + 1) P T + L + 2 cycles (cycle_model.hpp solve_cycles()): the particles
+  // follow each other without a gap, the iterations too (the gbest is delayed, below).
   static constexpr int eval_interval = 6;
+  // G, the gbest delay in evaluations (golden mpc_config.hpp PsoConfig::gbest_delay): particle
+  // e's result is written at slot T e + T + L - 2, and particle e' takes the gbest register at
+  // the edge that ends slot T e' - 1 (rtl/swarm/tva_swarm.sv), so e' sees e when
+  // T e + T + L - 2 <= T e' - 2, i.e. from e' - e >= (T + L) / T on.
+  static constexpr int gbest_delay = (eval_interval + eval_latency + eval_interval - 1) / eval_interval;
+  static_assert(gbest_delay == kPso.gbest_delay,
+                "PsoConfig::gbest_delay (golden) must be the pipeline's ceil((T + L) / T)");
+  static_assert(particles >= gbest_delay, "a particle's next move needs its own last result");
+  // No memory address is read and written at one edge: a write (slot T e + T + L - 2) and a read
+  // (slot T e' - 1) never share a slot.
+  static_assert((eval_latency - 1) % eval_interval != 0, "reads and writes of the particle memories collide");
 };
 
 using FxConfig = FxConfigT<>;

@@ -53,14 +53,17 @@
 //   written at edge 237, with done_o.
 // SWARM (rtl/swarm/tva_swarm.sv): the edge that samples the start is the start register (1).
 // Iteration 0 (initial swarm) and iterations 1..I+N (FxConfig::iterations: I swarm moves, then N
-// pattern-search iterations, golden/alloc/pso.hpp) each feed the P particles into the evaluator
+// pattern-search iterations, golden/alloc/pso.hpp) feed the P particles into the evaluator
 // pipeline, half a horizon step of a particle per clock, T = FxConfig::eval_interval = 2 kHorizon
-// clocks per particle (slots T p .. T p + T - 1; slice s = 2 j + h is half h of step j);
-// particle p's compare and pbest write (stage L of its last slice) is at slot T p + T + L - 2;
-// the synchronous gbest waits for the last particle to leave (slot T P + L - 2), and slot T P +
-// L - 1 hands the iteration's gbest position to the next iteration's moves (double buffer) while
-// particle 0's x, v, pbest are read (registered memory reads); so an iteration takes T P + L
-// cycles. Pipeline stages, counted from the second slice (h = 1) of a step (L =
+// clocks per particle, without a gap between particles or iterations: evaluation e = it P + p
+// takes slots T e .. T e + T - 1 (slice s = 2 j + h is half h of step j); its compare and pbest
+// write (stage L of its last slice) is at slot T e + T + L - 2. Its move takes the running gbest
+// at the edge that ends slot T e - 1, so it sees the results of e - G and earlier
+// (FxConfig::gbest_delay G = ceil((T + L) / T), golden PsoConfig::gbest_delay); x, v, pbest of
+// particle p are read at that edge too (registered memory reads). After the last evaluation E =
+// (I + N + 1) P - 1 the pipeline drains once: its write is at slot T E + T + L - 2, the next slot
+// reads the gbest plan, so the swarm takes T (E + 1) + L slots. Pipeline stages, counted from
+// the second slice (h = 1) of a step (L =
 // FxConfig::eval_latency = 14): stages 1..L-1 are the evaluator rtl/swarm/tva_pso_eval.sv (one
 // register each: tva_eval_move 1-2, tva_eval_c2t 3, repair 4-6, the wheel-pair register 7,
 // tva_eval_cost 8-13), stage L is tva_swarm's compare:
@@ -132,15 +135,22 @@ constexpr int setup_cycles() {
   return request + static_cast<int>(kSetupPrologueSteps.size()) + kWheels * setup_wheel_steps();
 }
 
+// Clocks of one iteration's feed (the pipeline does not drain between iterations).
 template <class Cfg = FxConfig>
 constexpr int iteration_cycles() {
-  return Cfg::particles * Cfg::eval_interval + Cfg::eval_latency;
+  return Cfg::particles * Cfg::eval_interval;
+}
+
+// Clocks of the swarm: every iteration's feed, then one drain of the pipeline.
+template <class Cfg = FxConfig>
+constexpr int swarm_cycles() {
+  return (Cfg::iterations + 1) * iteration_cycles<Cfg>() + Cfg::eval_latency;
 }
 
 // Clock cycles of one solve.
 template <class Cfg = FxConfig>
 constexpr int solve_cycles() {
-  return setup_cycles() + (Cfg::iterations + 1) * iteration_cycles<Cfg>() + kFinalCycles;
+  return setup_cycles() + swarm_cycles<Cfg>() + kFinalCycles;
 }
 
 // Names of the evaluator's pipeline stages; their number is the latency L.
@@ -152,9 +162,10 @@ static_assert(kEvalStages.size() == FxConfig::eval_latency, "the stage list defi
 
 // DECISION: the budget of a solve is 8,000 cycles (160 us at 50 MHz, 43 times fewer than the
 // paper's 344,741). The resource budget of target.hpp (20,000 LUT6, 64 multipliers for the core)
-// needs the set-up on one product engine (237 cycles instead of 37) and the evaluator at two
-// clocks per horizon step (config.hpp eval_interval = 6): 237 + 65 x (96 + 14) + 2 = 7,389
-// cycles. (It was 4,000 with one step per clock, and 2,000 with one particle per clock.)
+// needs the set-up on one product engine and the evaluator at two clocks per horizon step
+// (config.hpp eval_interval = 6); the swarm's 1,040 evaluations (golden mpc_config.hpp: fewer
+// lose the torque-rate index to sca) then take 6,240 clocks of evaluator. README.md, "Synthesis
+// and the report against the paper", says what a solve of 2,500 cycles needs.
 inline constexpr int kCycleBudget = 8000;
 static_assert(solve_cycles() <= kCycleBudget, "one solve must fit the cycle budget");
 

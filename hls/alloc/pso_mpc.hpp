@@ -552,6 +552,7 @@ class PsoMpcT {
   using TorqueT = typename Cfg::TorqueT;
   static constexpr int P = Cfg::particles;
   static constexpr int D = Cfg::dims;
+  static constexpr int G = Cfg::gbest_delay;
 
   PsoMpcT() { reset(); }
 
@@ -607,30 +608,39 @@ class PsoMpcT {
           torques_to_coords<Cfg>(warm[k].t[j], x_[k][3 * j], x_[k][3 * j + 1], x_[k][3 * j + 2]);
       }
     }
+    // Evaluations e = it P + p commit in order (golden pso.hpp SPECIFICATION): pbest when
+    // it = 0 or cost < fb[p], then the running gbest (the first evaluation, then strict <). A move
+    // sees the running gbest after the commit of e - G (G = Cfg::gbest_delay, the pipeline's
+    // depth in particles): ring_[e mod G], written by that commit, overwritten by e's own.
+    int g = 0;
+    CostT fg = 0;
+    PosT xg[D] = {};
+    int e = 0;
+    auto commit = [&](int p, bool first) {
+      if (first || f_[p] < fb_[p]) {
+        fb_[p] = f_[p];
+        for (int d = 0; d < D; ++d) xb_[p][d] = x_[p][d];
+        ub_[p] = u_[p];
+        if (e == 0 || fb_[p] < fg) {
+          fg = fb_[p];
+          g = p;
+          for (int d = 0; d < D; ++d) xg[d] = x_[p][d];
+        }
+      }
+      for (int d = 0; d < D; ++d) ring_[e % G][d] = xg[d];
+      ++e;
+    };
     [[maybe_unused]] INIT_EVAL:
     for (int p = 0; p < P; ++p) {
       TVA_HLS_PRAGMA(hls_pipeline_init_interval 6)
       repair_position<Cfg>(tt, x_[p], u_[p]);
       f_[p] = cost<Cfg>(m, u_[p]);
-      fb_[p] = f_[p];
-      for (int d = 0; d < D; ++d) xb_[p][d] = x_[p][d];
-      ub_[p] = u_[p];
-    }
-    int g = 0;
-    CostT fg = detail::max_of<CostT>();
-    bool first = true;
-    [[maybe_unused]] GBEST0:
-    for (int p = 0; p < P; ++p) {
-      if (first || fb_[p] < fg) {
-        fg = fb_[p];
-        g = p;
-        first = false;
-      }
+      commit(p, true);
     }
     trace_g_[0] = g;
     trace_fg_[0] = fg;
 
-    // ---- iterations 1..I (swarm moves) and I+1..I+N (pattern search), synchronous gbest
+    // ---- iterations 1..I (swarm moves) and I+1..I+N (pattern search), delayed gbest
     int cand = 0;
     [[maybe_unused]] ITERATIONS:
     for (int it = 1; it <= Cfg::iterations; ++it) {
@@ -645,31 +655,18 @@ class PsoMpcT {
           TVA_HLS_PRAGMA(hls_unroll yes)
           w[d] = lanes_[d].next();
         }
+        const PosT* seen = ring_[e % G];
         if (pattern) {
           VelT off[D];
           pattern_offsets<Cfg>(cand, level, off);
           cand = cand == Cfg::pattern_moves - 1 ? 0 : cand + 1;
-          offset_position<Cfg>(xb_[g], off, x_[p], v_[p]);
+          offset_position<Cfg>(seen, off, x_[p], v_[p]);
         } else {
-          move_particle<Cfg>(w, xb_[p], xb_[g], x_[p], v_[p]);
+          move_particle<Cfg>(w, xb_[p], seen, x_[p], v_[p]);
         }
         repair_position<Cfg>(tt, x_[p], u_[p]);
         f_[p] = cost<Cfg>(m, u_[p]);
-      }
-      [[maybe_unused]] PBEST:
-      for (int p = 0; p < P; ++p) {
-        if (f_[p] < fb_[p]) {
-          fb_[p] = f_[p];
-          for (int d = 0; d < D; ++d) xb_[p][d] = x_[p][d];
-          ub_[p] = u_[p];
-        }
-      }
-      [[maybe_unused]] GBEST:
-      for (int p = 0; p < P; ++p) {
-        if (fb_[p] < fg) {
-          fg = fb_[p];
-          g = p;
-        }
+        commit(p, false);
       }
       trace_g_[it] = g;
       trace_fg_[it] = fg;
@@ -711,6 +708,7 @@ class PsoMpcT {
   Plan ub_[P];
   CostT f_[P];
   CostT fb_[P];
+  PosT ring_[G][D];  // the running gbest position after each of the last G commits
 };
 
 using FxRequest = FxRequestT<FxConfig>;

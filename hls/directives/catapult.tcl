@@ -107,9 +107,9 @@ foreach key {clock_period_ns clock_hz family device particles iterations dims ev
   if {![info exists ::tva($key)]} {tva_cat_fail "$tva_target_file does not set ::tva($key)"}
 }
 # The schedule the directives below state (cycle_model.hpp iteration_cycles()): P particles one
-# every eval_interval clocks into an evaluator of eval_latency stages.
-if {$::tva(iteration_cycles) != $::tva(particles) * $::tva(eval_interval) + $::tva(eval_latency)} {
-  tva_cat_fail "::tva(iteration_cycles) = $::tva(iteration_cycles) is not particles x eval_interval + eval_latency: the generated file and these directives disagree"
+# every eval_interval clocks into the evaluator, the iterations back to back.
+if {$::tva(iteration_cycles) != $::tva(particles) * $::tva(eval_interval)} {
+  tva_cat_fail "::tva(iteration_cycles) = $::tva(iteration_cycles) is not particles x eval_interval: the generated file and these directives disagree"
 }
 if {abs(1e9 / $::tva(clock_hz) - $::tva(clock_period_ns)) > 1e-6 * $::tva(clock_period_ns)} {
   tva_cat_fail "::tva(clock_period_ns) $::tva(clock_period_ns) does not match ::tva(clock_hz) $::tva(clock_hz)"
@@ -239,7 +239,7 @@ proc tva_cat_loop {label option value rtl} {
 }
 
 # Initiation intervals. The evaluator takes a particle every ::tva(eval_interval) clocks
-# (cycle_model.hpp iteration_cycles() = P eval_interval + L). The set-up is not pipelined: its
+# (cycle_model.hpp iteration_cycles() = P eval_interval). The set-up is not pipelined: its
 # wheels run one after the other on one product engine (cycle_model.hpp SET-UP: one product per
 # clock), a fixed property of rtl/setup/tva_setup.sv, so tva_target.tcl has no entry for it.
 set tva_ii $::tva(eval_interval)
@@ -283,17 +283,17 @@ tva_cat_loop WARM_SHIFT -UNROLL yes "tva_swarm warm start 0 from the ub read reg
 tva_cat_loop WARM_HOLD -UNROLL yes "tva_swarm warm starts 1-2 (t_prev, SCA held)"
 tva_cat_loop WARM_LOAD -UNROLL yes "tva_swarm u_t2c, EvalModeInitGiven for particles 0-2"
 # tva_pso_eval stages 3-13 and tva_swarm stage 14 (x, v, fb, xb, ub written for every particle
-# of iteration 0). The RTL runs INIT_PARTICLES and INIT_EVAL as one pass of the evaluator.
+# of iteration 0, the running gbest: the commit in the loop). The RTL runs INIT_PARTICLES and
+# INIT_EVAL as one pass of the evaluator.
 tva_cat_loop INIT_EVAL -PIPELINE_INIT_INTERVAL $tva_ii \
   "tva_pso_eval stages 3-13, tva_swarm stage 14 of iteration 0"
-# tva_swarm stage 14: running gbest in particle order (first particle, then strict <).
-tva_cat_loop GBEST0 -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 14, running gbest"
 
-# ---- iterations 1..I (tva_swarm it counter; synchronous gbest)
-# tva_swarm: an iteration is P eval_interval + L slots; the next one starts when the last
-# particle has been compared (double-buffered gbest position): not pipelined, not unrolled.
+# ---- iterations 1..I+N (tva_swarm it counter; delayed gbest)
+# tva_swarm: an iteration is P eval_interval slots and the next one follows without a gap (a
+# move sees the gbest of gbest_delay evaluations before it, ring_): not pipelined across
+# iterations here, not unrolled.
 tva_cat_loop ITERATIONS -PIPELINE_INIT_INTERVAL 0 \
-  "tva_swarm it / slot counters, ::tva(iteration_cycles) slots per iteration"
+  "tva_swarm it counter, ::tva(iteration_cycles) slots per iteration"
 tva_cat_loop ITERATIONS -UNROLL no "tva_swarm it counter, one iteration at a time"
 # tva_swarm slot p: x, v, xb of particle p read one edge earlier (registered RAM reads),
 # tva_pso_eval stages 1-13 (L - 1 register stages) in EvalModeMove, a particle over eval_interval
@@ -322,11 +322,6 @@ tva_cat_loop SQUARES_WHEELS -UNROLL yes "tva_eval_cost stage 8, one wheel pair p
 tva_cat_loop STEPS -UNROLL yes "tva_eval_cost stages 8-13, the steps two clocks apart"
 tva_cat_loop WHEELS -UNROLL yes "tva_eval_cost stages 8-10, two wheel pairs one clock apart"
 tva_cat_loop LAGS -UNROLL yes "tva_eval_cost stage 8 products G u, M u; stage 9 exact sums"
-# tva_swarm stage 14: compare with fb[p] (read at slot p + L - 2), write x, v and, if better,
-# fb, xb, ub (u_fb_mem, u_xb_mem, u_ub_mem), one particle per eval_interval clocks.
-tva_cat_loop PBEST -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 14, pbest compare and write"
-# tva_swarm stage 14: the running gbest of the iteration, same stage as the pbest compare.
-tva_cat_loop GBEST -PIPELINE_INIT_INTERVAL $tva_ii "tva_swarm stage 14, running gbest"
 
 # ================================================================== memories and registers
 # Every resource named <member>:rsc or <path>.<member>:rsc below the design.
@@ -380,6 +375,7 @@ tva_cat_ram fb_ $tva_cost_word "tva_swarm u_fb_mem (tva_ram_1w1r, personal best 
 tva_cat_registers lanes_ "tva_rng_bank, tva_xoshiro128pp_lane state registers"
 # tva_swarm: the previous plan is the ub read register, kept after the last read of a solve.
 tva_cat_registers prev_ "tva_swarm u_ub_mem read register (warm start of particle 0)"
+tva_cat_registers ring_ "tva_swarm gpos_run_q / gpos_cur_q (the running gbest position and its latch)"
 
 go architect
 if {$tva_opt(stop) eq "architect"} {

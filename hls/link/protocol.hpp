@@ -42,8 +42,8 @@
 //
 // DECISION (wire ranges): chosen so that one request frame is 30 bytes: the frames of one loop
 // (first request bit to last response bit) take 30 + 15 bytes of 10 bits = 488 us at 921,600
-// baud, and the part of the solve the response header does not cover comes on top (the loop
-// latency in report.json "link"). The narrowed ranges hold every physical request of this
+// baud, and the part of the solve that the response's first kBytesDuringSolve bytes do not cover
+// comes on top (the loop latency in report.json "link"). The narrowed ranges hold every physical request of this
 // vehicle, a spinning wheel saturated: |kappa| <= 0.25 is beyond the tyre's force peak (the slip
 // penalty is fully active there; every model saturates the slip to this range,
 // allocator.hpp kRequestKappaSat), the heaviest static wheel
@@ -55,8 +55,9 @@
 //                        (ReplyCode below), bits 7:4 0
 //   bytes 1..9  tc[4]    18 bits each, signed, LSB 2^-8 Nm (TorqueT), packed LSB first from
 //                        byte 1 bit 0; all zero in a refusal
-// The board sends SOF, SEQ and LEN while the allocator solves; STATUS, tc and CRC follow the
-// solve (rtl/board/tva_board_top.sv).
+// The board sends SOF, SEQ and LEN while the allocator solves, and STATUS too once the set-up
+// has it (hls::setup_cycles() after the request); tc and CRC follow the solve
+// (rtl/board/tva_board_top.sv). kBytesDuringSolve counts the bytes that can hide the solve.
 #ifndef TVA_HLS_LINK_PROTOCOL_HPP
 #define TVA_HLS_LINK_PROTOCOL_HPP
 
@@ -121,6 +122,7 @@ inline constexpr int kResponseBits = 8 * kStatusBytes + kWheels * kTorqueBits;
 inline constexpr int kResponsePayloadBytes = (kResponseBits + 7) / 8;
 inline constexpr int kResponseFrameBytes = kHeaderBytes + kResponsePayloadBytes + kCrcBytes;
 static_assert(kResponsePayloadBytes == 10 && kResponseFrameBytes == 15);
+inline constexpr int kBytesDuringSolve = kHeaderBytes + kStatusBytes;
 static_assert(kAllocStatusBits <= kReplyShift);
 
 // ---------------------------------------------------------------- UART timing (board: 50 MHz)

@@ -7,8 +7,9 @@
 // uart_tx_o. The protocol is hls/link/protocol.hpp; every width and constant here comes from the
 // generated package tva_cfg_pkg.
 //
-// Response timing: SOF, SEQ and LEN go out as soon as a request is accepted, while the
-// allocator solves; STATUS, the torques and the CRC follow the solve.
+// Response timing: SOF, SEQ and LEN go out as soon as a request is accepted, STATUS as soon as
+// the allocator's set-up has it (status_valid_o), all while the allocator solves; the torques
+// and the CRC follow the solve.
 // Busy rule: a request frame that completes while a solve or its response is in progress is
 // answered with a refusal (reply code LinkReplyRefused, torques 0) after the current response;
 // refusals wait in arrival order in a queue of tva_cfg_pkg::BoardRefusalDepth sequence numbers,
@@ -176,7 +177,7 @@ module tva_board_top (
   assign long_tprev = long_payload[ReqBytes*8 +: W*TqW];
 
   // ---- the allocator
-  logic                 alloc_valid, alloc_ready, alloc_done, alloc_busy;
+  logic                 alloc_valid, alloc_ready, alloc_done, alloc_busy, alloc_status_valid;
   logic [W*TqW-1:0]     alloc_tc, tprev_q, tprev_in;
   logic [tva_cfg_pkg::StatusW-1:0] alloc_status;
   logic                 iter_valid_unused;
@@ -197,6 +198,7 @@ module tva_board_top (
     .resp_valid_o (alloc_done),
     .tc_o         (alloc_tc),
     .status_o     (alloc_status),
+    .status_valid_o (alloc_status_valid),
     .busy_o       (alloc_busy),
     .iter_valid_o (iter_valid_unused),
     .iter_gbest_o (iter_gbest_unused),
@@ -221,6 +223,7 @@ module tva_board_top (
   logic [$clog2(RespBytes+1)-1:0] pay_idx_q;
   logic [RespBytes*8-1:0] resp_q;  // payload of the response being sent
   logic       resp_full_q;         // resp_q holds the whole payload (solve done, or a refusal)
+  logic       resp_status_q;       // resp_q holds the STATUS byte (the set-up is done)
   logic       accept;
   logic       refused_lost;  // a refusal that found the queue full (never answered)
   // A request is accepted only when nothing is in progress (the encoder idle and no solve).
@@ -253,7 +256,9 @@ module tva_board_top (
       refuse_n_d = refuse_n_d + RefCntW'(1);
     end
   end
-  assign pay_valid = resp_active_q && resp_full_q && (pay_idx_q < ($clog2(RespBytes+1))'(RespBytes));
+  // STATUS goes as soon as the set-up has it, the torques when the solve is done.
+  assign pay_valid = resp_active_q && (pay_idx_q < ($clog2(RespBytes+1))'(RespBytes))
+                     && (resp_full_q || (resp_status_q && pay_idx_q == '0));
   assign pay_byte = 8'(resp_q >> {pay_idx_q, 3'b000});
 
   logic [7:0] status_byte_solved;
@@ -270,6 +275,7 @@ module tva_board_top (
       pay_idx_q <= '0;
       resp_q <= '0;
       resp_full_q <= 1'b0;
+      resp_status_q <= 1'b0;
       tprev_q <= '0;
     end else begin
       if (clear) tprev_q <= '0;
@@ -280,6 +286,7 @@ module tva_board_top (
         solving_q <= 1'b1;
         resp_active_q <= 1'b1;
         resp_full_q <= 1'b0;
+        resp_status_q <= 1'b0;
         pay_idx_q <= '0;
       end else if (start_refusal) begin
         resp_active_q <= 1'b1;
@@ -287,6 +294,10 @@ module tva_board_top (
         pay_idx_q <= '0;
         resp_q <= '0;
         resp_q[7:0] <= 8'((tva_cfg_pkg::LinkReplyRefused << tva_cfg_pkg::LinkReplyShift));
+      end
+      if (alloc_status_valid && solving_q) begin
+        resp_status_q <= 1'b1;
+        resp_q[7:0] <= status_byte_solved;
       end
       if (alloc_done && solving_q) begin
         solving_q <= 1'b0;

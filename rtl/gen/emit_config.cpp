@@ -162,7 +162,9 @@ void emit_config(SvEmitter& e) {
               "set-up: engine steps once per request");
   e.int_param("SetupWheelSteps", hls::setup_wheel_steps(), "set-up: engine steps per wheel");
   e.int_param("SetupCycles", hls::setup_cycles());
-  e.int_param("IterationCycles", hls::iteration_cycles());
+  e.int_param("IterationCycles", hls::iteration_cycles(), "one iteration's feed: Particles EvalInterval");
+  e.int_param("SwarmCycles", hls::swarm_cycles(), "every feed, then one drain of the evaluator");
+  e.int_param("GbestDelay", C::gbest_delay, "G: a move sees the results of G and more evaluations before it");
   e.int_param("FinalCycles", hls::kFinalCycles);
   e.int_param("SolveCycles", hls::solve_cycles(), "one solve, request to response");
 }

@@ -4,34 +4,32 @@
 //
 // Use: hold the model inputs (and sca_i) stable, pulse start_i for one cycle while busy_o is 0;
 // with the edge that samples start_i as edge 1, done_o is 1 (one cycle) after edge
-// (Iterations + 1) IterationCycles + FinalCycles; tc_o holds u(k) of the best plan from then
-// until the next done_o. rand_words_i are the current words of the Dims random lanes; rand_next_o = 1 tells the
-// lanes to advance at the coming edge (one draw of every lane). clear_i forgets the previous
-// plan (warm start of particle 0). iter_valid_o pulses once per iteration 0..Iterations when that
-// iteration's global best (iter_gbest_o, iter_cost_o) is final.
+// SwarmCycles + FinalCycles; tc_o holds u(k) of the best plan from then until the next done_o.
+// rand_words_i are the current words of the Dims random lanes; rand_next_o = 1 tells the lanes
+// to advance at the coming edge (one draw of every lane). clear_i forgets the previous plan (warm
+// start of particle 0). iter_valid_o pulses once per iteration 0..Iterations when that
+// iteration's global best (iter_gbest_o, iter_cost_o) is final (after its last particle's
+// compare).
 //
-// Schedule (the edge that samples start_i is edge 1; slot s = 0 .. IterationCycles - 1 of
-// iteration it = 0 .. Iterations is edge 2 + it IterationCycles + s; T = EvalInterval, the
-// evaluator's clocks per particle, half a horizon step each):
-//   slots T p .. T p + T - 1
-//                      particle p enters the evaluator, slice j at slot T p + j (it = 0: random
-//                      or warm-start position; 0 < it <= MoveIterations: MOVE from x, v, xb read
-//                      one edge earlier and the gbest position of iteration it - 1; later
-//                      iterations: PATTERN, the gbest position of iteration it - 1 plus the
-//                      offsets of the pattern candidate, see below); the lanes advance after the
-//                      last slice; x, v, xb of particle p + 1 are read at it.
-//   slot T p + T + L - 3   fb[p] is read (registered) for the compare.
-//   slot T p + T + L - 2   the evaluator's output of particle p (its last slice, latency L - 1)
-//                      is compared and written: x, v always; fb, xb, ub if it = 0 or cost <
-//                      fb[p]; the running gbest (first particle, then strict <) in particle
-//                      order. This is the L-th stage of the cycle model.
-//   slot T P + L - 2   last write; the iteration's gbest is final (iter_valid_o after it).
-//   slot T P + L - 1   the running gbest position becomes the one the next iteration's moves
-//                      see (double buffer: moves of an iteration never see its own running
-//                      gbest); x, v, xb of particle 0 are read. Last iteration: ub[gbest] is
-//                      read.
-//   then one edge: tc_o <= step 0 of ub[gbest], done_o, has_prev <= 1. FinalCycles = 2 counts
-//   the start edge and this output edge.
+// Schedule (hls/alloc/cycle_model.hpp SWARM; T = EvalInterval, the evaluator's clocks per
+// particle, half a horizon step each; L = EvalLatency; P = Particles). Evaluation e = it P + p
+// (it = 0 .. Iterations) takes feed slots T e .. T e + T - 1 (slot 0 is edge 2), one slice per
+// slot, with no gap between particles or iterations (it = 0: random or warm-start position;
+// 0 < it <= MoveIterations: MOVE from x, v, xb of particle p and the gbest position; later
+// iterations: PATTERN, the gbest position plus the offsets of the pattern candidate, see
+// below); the lanes advance after its last slice.
+//   slot T e - 1       (the previous particle's last slice) x, v, xb of particle p are read and
+//                      the running gbest position is latched for e's move (gpos_cur_q): e sees
+//                      the results of e - GbestDelay and earlier (golden pso.hpp: the delayed
+//                      gbest).
+//   slot T e + T + L - 3   fb[p] is read (registered) for the compare.
+//   slot T e + T + L - 2   the evaluator's output of e (its last slice, latency L - 1) is
+//                      compared and written: x, v always; fb, xb, ub if it = 0 or cost < fb[p];
+//                      the running gbest (the first evaluation, then strict <). This is the
+//                      L-th stage of the cycle model.
+//   after the feed, L drain slots: the last write at the second to last, ub[gbest] read at the
+//   last; then one edge: tc_o <= step 0 of ub[gbest], done_o, has_prev <= 1. FinalCycles = 2
+//   counts the start edge and this output edge.
 //
 // Pattern search (iterations MoveIterations + 1 .. Iterations; golden/alloc/pso.hpp): the
 // candidate counter (step j, pair k, sign s), 0 at the start, advances with every particle of
@@ -78,8 +76,7 @@ module tva_swarm (
   localparam int H = tva_cfg_pkg::Horizon;
   localparam int PIdxW = $clog2(P);
   localparam int T = tva_cfg_pkg::EvalInterval;
-  localparam int Cycles = tva_cfg_pkg::IterationCycles;  // T P + L
-  localparam int SlotW = $clog2(Cycles);
+  localparam int DrainW = $clog2(L);
   localparam int ItW = $clog2(tva_cfg_pkg::Iterations + 1);
   localparam int PosVecW = tva_cfg_pkg::Dims * tva_cfg_pkg::PosW;
   localparam int VelVecW = tva_cfg_pkg::Dims * tva_cfg_pkg::VelW;
@@ -88,9 +85,8 @@ module tva_swarm (
   localparam int PosW = tva_cfg_pkg::PosW;
   localparam int CostW = tva_cfg_pkg::CostW;
 
-  localparam logic [SlotW-1:0] SlotLast = SlotW'(Cycles - 1);
-  localparam logic [SlotW-1:0] SlotIterDone = SlotW'(T * P + L - 2);  // last write of an iteration
-  localparam logic [SlotW-1:0] SlotFeedEnd = SlotW'(T * P);           // first slot after the feed
+  localparam logic [DrainW-1:0] DrainLast = DrainW'(L - 1);  // the ub read
+  localparam logic [PIdxW-1:0] PLast = PIdxW'(P - 1);
   localparam int SliceW = tva_cfg_pkg::EvalSliceW;
   localparam logic [SliceW-1:0] SliceLast = SliceW'(T - 1);
   localparam logic [ItW-1:0] ItLast = ItW'(tva_cfg_pkg::Iterations);
@@ -100,11 +96,14 @@ module tva_swarm (
   localparam int LvlW = tva_cfg_pkg::PatternLevels > 1 ? $clog2(tva_cfg_pkg::PatternLevels) : 1;
   localparam logic [KW-1:0] KLast = KW'(tva_cfg_pkg::PatternLevelIterations - 1);
 
-  // The schedule needs an iteration of T P + L slots and at least two particles (particle p is
-  // read for the next iteration after its write in this one); three coordinates per step, two
-  // slices per step (tva_pso_eval).
-  if (Cycles != T * P + L || P < 2 || tva_cfg_pkg::Dims != 3 * H || T != 2 * H) begin : g_bad_schedule
-    $error("tva_swarm: IterationCycles = EvalInterval Particles + EvalLatency, Particles >= 2, Dims = 3 Horizon, EvalInterval = 2 Horizon");
+  // The schedule (config.hpp): an iteration of T P slots, a swarm of (Iterations + 1) T P + L;
+  // particle p's write (slot T e + T + L - 2) before its next read (slot T (e + P) - 1) and never
+  // at the slot of a read; the gbest latch gives the golden model's delay; P a power of two (the
+  // particle counter wraps); three coordinates per step, two slices per step (tva_pso_eval).
+  if (tva_cfg_pkg::IterationCycles != T * P || tva_cfg_pkg::SwarmCycles != (tva_cfg_pkg::Iterations + 1) * T * P + L
+      || T + L - 1 >= T * P || (L - 1) % T == 0 || tva_cfg_pkg::GbestDelay != (T + L + T - 1) / T
+      || (1 << PIdxW) != P || tva_cfg_pkg::Dims != 3 * H || T != 2 * H) begin : g_bad_schedule
+    $error("tva_swarm: the schedule of hls/alloc/cycle_model.hpp (IterationCycles = T P, SwarmCycles, GbestDelay = ceil((T + L) / T), P a power of two > (T + L - 1) / T)");
   end
 
   // Evaluator modes (tva_pso_eval in_mode_i).
@@ -123,53 +122,63 @@ module tva_swarm (
   localparam logic [PIdxW-1:0] WarmSca = PIdxW'(2);
 
   // ---------------------------------------------------------------- control state
-  typedef enum logic [1:0] {StIdle, StRun, StOut} state_e;
+  typedef enum logic [1:0] {StIdle, StFeed, StDrain, StOut} state_e;
   state_e state_d, state_q;
-  logic [SlotW-1:0] slot_d, slot_q;
-  logic [PIdxW-1:0] pid_d, pid_q;    // the particle fed at this slot (slot < T P)
+  logic [DrainW-1:0] drain_d, drain_q;
+  logic [PIdxW-1:0] pid_d, pid_q;    // the particle fed at this slot (StFeed)
   logic [SliceW-1:0] sl_d, sl_q;     // its slice
-  logic [ItW-1:0] it_d, it_q;
+  logic [ItW-1:0] it_d, it_q;        // its iteration
   logic has_prev_d, has_prev_q;
   logic done_d, done_q;
   logic iter_valid_d, iter_valid_q;
+  logic out_first_d, out_first_q;    // the evaluator's next outputs are iteration 0's
+  logic feed_last;                   // the last slice of a particle is fed at this slot
+
+  // Evaluator outputs (declared here for the control).
+  logic out_valid;
+  logic [$clog2(tva_cfg_pkg::Particles)-1:0] out_idx;
+
+  assign feed_last = state_q == StFeed && sl_q == SliceLast;
 
   always_comb begin
     state_d = state_q;
-    slot_d = slot_q;
+    drain_d = drain_q;
     pid_d = pid_q;
     sl_d = sl_q;
     it_d = it_q;
     done_d = 1'b0;
-    iter_valid_d = 1'b0;
+    out_first_d = out_first_q;
+    iter_valid_d = out_valid && out_idx == PLast;
+    if (out_valid && out_idx == PLast) out_first_d = 1'b0;
     unique case (state_q)
       StIdle: begin
         if (start_i) begin
-          state_d = StRun;
-          slot_d = '0;
+          state_d = StFeed;
           pid_d = '0;
           sl_d = '0;
           it_d = '0;
+          out_first_d = 1'b1;
         end
       end
-      StRun: begin
-        iter_valid_d = slot_q == SlotIterDone;
-        if (slot_q < SlotFeedEnd) begin
-          if (sl_q == SliceLast) begin
-            sl_d = '0;
-            pid_d = pid_q + PIdxW'(1);
-          end else begin
-            sl_d = sl_q + SliceW'(1);
-          end
-        end
-        if (slot_q == SlotLast) begin
-          slot_d = '0;
-          pid_d = '0;
+      StFeed: begin
+        if (sl_q == SliceLast) begin
           sl_d = '0;
-          if (it_q == ItLast) state_d = StOut;
-          else it_d = it_q + ItW'(1);
+          pid_d = pid_q + PIdxW'(1);  // wraps to 0 after P - 1
+          if (pid_q == PLast) begin
+            if (it_q == ItLast) begin
+              state_d = StDrain;
+              drain_d = '0;
+            end else begin
+              it_d = it_q + ItW'(1);
+            end
+          end
         end else begin
-          slot_d = slot_q + SlotW'(1);
+          sl_d = sl_q + SliceW'(1);
         end
+      end
+      StDrain: begin
+        if (drain_q == DrainLast) state_d = StOut;
+        else drain_d = drain_q + DrainW'(1);
       end
       StOut: begin
         state_d = StIdle;
@@ -184,27 +193,28 @@ module tva_swarm (
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q <= StIdle;
-      slot_q <= '0;
+      drain_q <= '0;
       pid_q <= '0;
       sl_q <= '0;
       it_q <= '0;
       has_prev_q <= 1'b0;
       done_q <= 1'b0;
       iter_valid_q <= 1'b0;
+      out_first_q <= 1'b0;
     end else begin
       state_q <= state_d;
-      slot_q <= slot_d;
+      drain_q <= drain_d;
       pid_q <= pid_d;
       sl_q <= sl_d;
       it_q <= it_d;
       has_prev_q <= has_prev_d;
       done_q <= done_d;
       iter_valid_q <= iter_valid_d;
+      out_first_q <= out_first_d;
     end
   end
 
-  logic running, first_iter, pattern_iter;
-  assign running = state_q == StRun;
+  logic first_iter, pattern_iter;
   assign first_iter = it_q == '0;
   assign pattern_iter = it_q > ItMoveLast;
 
@@ -225,15 +235,13 @@ module tva_swarm (
       ps_q <= '0;
       pkc_q <= '0;
       lvl_q <= '0;
-    end else if (running && pattern_iter) begin
-      if (slot_q < SlotFeedEnd && sl_q == SliceLast) begin
-        ps_q <= ps_q + 2'd1;
-        if (ps_q == 2'd3) begin
-          pk_q <= pk_q == 2'd2 ? 2'd0 : pk_q + 2'd1;
-          if (pk_q == 2'd2) pj_q <= pj_q == 2'(H - 1) ? 2'd0 : pj_q + 2'd1;
-        end
+    end else if (feed_last && pattern_iter) begin
+      ps_q <= ps_q + 2'd1;
+      if (ps_q == 2'd3) begin
+        pk_q <= pk_q == 2'd2 ? 2'd0 : pk_q + 2'd1;
+        if (pk_q == 2'd2) pj_q <= pj_q == 2'(H - 1) ? 2'd0 : pj_q + 2'd1;
       end
-      if (slot_q == SlotLast) begin
+      if (pid_q == PLast) begin  // the end of a pattern iteration
         pkc_q <= pkc_q == KLast ? '0 : pkc_q + KW'(1);
         if (pkc_q == KLast) lvl_q <= lvl_q + LvlW'(1);
       end
@@ -276,15 +284,13 @@ module tva_swarm (
   logic [PlanW-1:0] ub_rdata;
 
   // Evaluator outputs.
-  logic out_valid;
-  logic [PIdxW-1:0] out_idx;
   logic [PosVecW-1:0] out_x;
   logic [VelVecW-1:0] out_v;
   logic [PlanW-1:0] out_u;
   logic [CostW-1:0] out_cost;
   logic improve;
 
-  // Running gbest of the current iteration.
+  // Running gbest (every result so far).
   logic upd_g;
   logic [PIdxW-1:0] g_run_q;
   logic [CostW-1:0] fg_run_q;
@@ -293,17 +299,16 @@ module tva_swarm (
   logic next_valid;
   logic [PIdxW-1:0] next_idx;
   logic in_valid;  // a particle's slice enters the evaluator
-  assign in_valid = running && slot_q < SlotFeedEnd;
+  assign in_valid = state_q == StFeed;
   always_comb begin
-    // Particle p + 1 at the last slice of particle p (p < P - 1), particle 0 at the last slot;
-    // only where a MOVE follows (iteration 0 does not read positions).
-    pt_raddr = slot_q == SlotLast ? '0 : pid_q + PIdxW'(1);
-    pt_re = running && (slot_q == SlotLast ? it_q != ItLast
-                        : (in_valid && sl_q == SliceLast && pid_q != PIdxW'(P - 1) && !first_iter));
-    // fb[p] one edge before particle p leaves the evaluator
+    // At a particle's last slice, for the one that enters next (p + 1, or 0 of the next
+    // iteration); only where a MOVE or PATTERN follows (iteration 0 does not read positions).
+    pt_raddr = pid_q + PIdxW'(1);
+    pt_re = feed_last && (!first_iter || pid_q == PLast) && !(it_q == ItLast && pid_q == PLast);
+    // fb[p] one edge before particle p leaves the evaluator (iteration 0 writes it unread)
     fb_raddr = next_idx;
-    fb_re = running && !first_iter && next_valid;
-    ub_re = running && it_q == ItLast && slot_q == SlotLast;
+    fb_re = next_valid && !out_first_q;
+    ub_re = state_q == StDrain && drain_q == DrainLast;
   end
 
   tva_ram_1w1r #(.Width(PosVecW), .Depth(P)) u_x_mem (
@@ -396,14 +401,15 @@ module tva_swarm (
 
   // ---------------------------------------------------------------- personal and global bests
   // At the evaluator's output (the L-th stage): pbest when it = 0 or cost < fb[p] (strict);
-  // running gbest: the first particle of iteration 0, then strict < in particle order. In
-  // iterations > 0 a particle that keeps its pbest cannot become gbest (every pbest is >= the
-  // previous gbest cost, which only decreases), so "improved and cost < running" equals the
-  // C++ scan "fb[p] < fg" over the updated pbests.
+  // running gbest: the first result, then strict < in order. A result that does not improve
+  // its pbest cannot become gbest (its pbest, committed earlier, is >= the running gbest cost),
+  // so "improved and cost < running" is the C++ commit's "fb[p] < fg" on the updated pbest.
+  // The output's iteration is out_first_q's (the feed may be an iteration ahead).
 
-  assign improve = out_valid && (first_iter || out_cost < fb_rdata);
-  assign upd_g = improve && ((first_iter && out_idx == '0) || out_cost < fg_run_q);
-  assign gpos_cur_d = running && slot_q == SlotLast ? gpos_run_q : gpos_cur_q;
+  assign improve = out_valid && (out_first_q || out_cost < fb_rdata);
+  assign upd_g = improve && ((out_first_q && out_idx == '0) || out_cost < fg_run_q);
+  // Latched at each particle's last slice for the next particle's move (held over its slices).
+  assign gpos_cur_d = feed_last ? gpos_run_q : gpos_cur_q;
 
   // Datapath registers (not reset, rtl/README.md): every one is written before it is read.
   always_ff @(posedge clk_i) begin
@@ -429,11 +435,20 @@ module tva_swarm (
   assign iter_cost_o = fg_run_q;
 
 `ifndef SYNTHESIS
-  // The evaluator's output stream is the schedule above: particle p at slot T p + T + L - 2.
+  // The evaluator's output stream is the schedule above: evaluation e at slot T e + T + L - 2.
+  int unsigned sim_slot, sim_outs;
   always_ff @(posedge clk_i) begin
+    if (state_q == StIdle) begin
+      sim_slot <= 0;
+      sim_outs <= 0;
+    end else begin
+      sim_slot <= sim_slot + 1;
+      if (out_valid) sim_outs <= sim_outs + 1;
+    end
     if (rst_ni && out_valid) begin
-      assert (running && slot_q == SlotW'(T) * SlotW'(out_idx) + SlotW'(T + L - 2))
-        else $error("tva_swarm: evaluator output of particle %0d at slot %0d", out_idx, slot_q);
+      assert (state_q != StIdle && state_q != StOut && sim_slot == T * sim_outs + T + L - 2
+              && out_idx == PIdxW'(sim_outs % P))
+        else $error("tva_swarm: evaluator output %0d (particle %0d) at slot %0d", sim_outs, out_idx, sim_slot);
     end
   end
 `endif

@@ -10,7 +10,9 @@
 // Handshake: a request is taken at a rising edge with req_valid_i = 1 and req_ready_o = 1 (that
 // edge counts as cycle 1); resp_valid_o pulses for one cycle after edge
 // tva_cfg_pkg::SolveCycles (hls::solve_cycles()), with tc_o and status_o valid from then until
-// the next response. Requests offered while a solve runs are not taken (req_ready_o = 0); in the
+// the next response. status_o is known earlier: status_valid_o pulses after edge
+// tva_cfg_pkg::SetupCycles (the set-up's end), and status_o holds from then until the next
+// request is taken, so a response can start its status while the swarm runs. Requests offered while a solve runs are not taken (req_ready_o = 0); in the
 // cycle of resp_valid_o the next request may already be taken.
 // Trace: iter_valid_o pulses once per iteration (0 .. Iterations) with that iteration's global
 // best particle and cost (PsoMpcT::trace_gbest / trace_gbest_cost).
@@ -34,6 +36,7 @@ module tva_pso_mpc (
   output logic                                                resp_valid_o,
   output logic [tva_cfg_pkg::Wheels*tva_cfg_pkg::TorqueW-1:0] tc_o,
   output logic [tva_cfg_pkg::StatusW-1:0]                     status_o,
+  output logic                                                status_valid_o,
   output logic                                                busy_o,
   // trace
   output logic                                                iter_valid_o,
@@ -134,6 +137,7 @@ module tva_pso_mpc (
     .iter_valid_o, .iter_gbest_o, .iter_cost_o
   );
   assign resp_valid_o = swarm_done;
+  assign status_valid_o = setup_done;
 
   // Set-up outputs the swarm does not read (intermediate model values, kept as outputs for the
   // set-up's own bench): named sinks.

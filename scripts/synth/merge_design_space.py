@@ -28,7 +28,8 @@ from report_sections import Report  # noqa: E402
 from merge_synth import core_row, fmt_int, fmt_mul, load, load_table  # noqa: E402
 
 MARK = "## Design space"
-# The solve time the design aims at (a couple of thousand cycles), drawn for reference.
+# The solve time the design aims at (a couple of thousand cycles), drawn for reference; the
+# budget the design meets is tva_target.json's cycle_budget.
 CYCLES_AIM = 2500
 SWARM = ("particles", "iterations", "pattern")
 
@@ -127,7 +128,9 @@ def main(argv=None):
             print(f"merge_design_space.py: a quality run names no {'/'.join(SWARM)} "
                   f"(params {params})", file=sys.stderr)
             return 1
-        gaps.setdefault(tuple(int(params[k]) for k in SWARM), {})[params.get("_set", "closed_loop")] = res
+        # A run with gbest_delay = 0 measures the synchronous gbest of the same swarm.
+        sync = "_sync" if int(params.get("gbest_delay", target["gbest_delay"])) == 0 else ""
+        gaps.setdefault(tuple(int(params[k]) for k in SWARM), {})[params.get("_set", "closed_loop") + sync] = res
 
     def wl(v):
         return (v["slip_frac_bits"], v["coef_width"]) == (chosen["slip_frac_bits"], chosen["coef_width"])
@@ -150,6 +153,8 @@ def main(argv=None):
                 "pso_gap_median_pct": g.get("closed_loop", {}).get("pso_gap_median_pct"),
                 "pso_gap_p99_pct": g.get("closed_loop", {}).get("pso_gap_p99_pct"),
                 "pso_gap_p99_pct_critical": g.get("critical", {}).get("pso_gap_p99_pct"),
+                "pso_gap_p99_pct_sync": g.get("closed_loop_sync", {}).get("pso_gap_p99_pct"),
+                "pso_gap_p99_pct_critical_sync": g.get("critical_sync", {}).get("pso_gap_p99_pct"),
                 "chosen": is_chosen})
         if sw(v):
             words.append({"slip_frac_bits": v["slip_frac_bits"], "coef_width": v["coef_width"],
@@ -177,14 +182,18 @@ def main(argv=None):
                   f"with mpc_golden. Budget: {fmt_int(target['budget_lut6'])} LUT6, "
                   f"{target['budget_mul18']} multipliers. Only the chosen design is co-simulated.", "",
                   "| particles x (1 + moves + pattern) | evaluations | cycles per solve | core LUT6 "
-                  "| FF | mul18 | PSO gap median % | p99 % | p99 % critical |",
-                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+                  "| FF | mul18 | PSO gap median % | p99 % | p99 % critical | p99 % with a synchronous gbest "
+                  "(closed loop / critical) |",
+                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
         for r in design:
             lines.append(f"| {r['particles']} x (1 + {r['iterations']} + {r['pattern_iterations']})"
                          f"{' (chosen)' if r['chosen'] else ''} | {fmt_int(r['evaluations'])} | "
                          f"{fmt_int(r['cycles_per_solve'])} | {fmt_int(r['lut6'])} | "
                          f"{fmt_int(r['ff'])} | {fmt_mul(r['mul18'])} | {pct(r['pso_gap_median_pct'])} | "
-                         f"{pct(r['pso_gap_p99_pct'])} | {pct(r['pso_gap_p99_pct_critical'])} |")
+                         f"{pct(r['pso_gap_p99_pct'])} | {pct(r['pso_gap_p99_pct_critical'])} | "
+                         + ("-" if r["pso_gap_p99_pct_sync"] is None else
+                            f"{pct(r['pso_gap_p99_pct_sync'])} / {pct(r['pso_gap_p99_pct_critical_sync'])}")
+                         + " |")
         out_png = os.path.join(a.report, "design_space.png")
         if plot(design, target, out_png):
             lines += ["", "![design space](design_space.png)"]

@@ -148,11 +148,14 @@ def paper_section(rep, target, syn):
     if runs:
         rows += ["", "Serial link (simulated pins, report section \"Board over the serial link\"): "
                  "the whole loop from the first request bit to the last response bit.", "",
-                 "| baud | request frame [us] | response frame [us] | loop latency [us] | "
-                 "with t_prev [us] | share of the control period |", "|---:|---:|---:|---:|---:|---:|"]
+                 "| baud | request frame [us] | response frame [us] | character-time limit [us] | "
+                 "loop latency [us] | with t_prev [us] | share of the control period |",
+                 "|---:|---:|---:|---:|---:|---:|---:|"]
         for r in runs:
+            limit = r.get("frames_time_us")
             rows.append(f"| {fmt_int(r['baud'])} | {r['frame_time_us']:.1f} | "
-                        f"{r['response_frame_time_us']:.1f} | {r['loop_latency_us']:.1f} | "
+                        f"{r['response_frame_time_us']:.1f} | "
+                        + (f"{limit:.1f}" if limit is not None else "n/a") + f" | {r['loop_latency_us']:.1f} | "
                         f"{r.get('loop_latency_us_max', float('nan')):.1f} | "
                         f"{r['share_of_control_period_pct']:.1f} % |")
         if period_us:

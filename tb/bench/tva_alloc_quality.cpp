@@ -32,6 +32,8 @@ constexpr const char* kUsage =
     "  --pattern N           pattern-search iterations after the swarm's (default: PsoConfig)\n"
     "  --pattern-step S      first pattern-search step [Nm] (default: PsoConfig)\n"
     "  --pattern-level K     pattern-search iterations per step size (default: PsoConfig)\n"
+    "  --gbest-delay G       evaluations before a result is the gbest a move sees; 0 =\n"
+    "                        synchronous, end of the previous iteration (default: PsoConfig)\n"
     "  --pso-seed S          PSO random seed (default: PsoConfig)\n"
     "  --json OUT            write the result as a JSON object to OUT\n"
     "  --csv-out OUT         write per-instance costs (j_pso, j_exact, j_floor, gaps) to OUT\n"
@@ -110,6 +112,8 @@ int main(int argc, char** argv) {
       if (!(pc.pattern_step > 0.0)) fail("--pattern-step must be > 0");
     } else if (a == "--pattern-level") {
       pc.pattern_level_iterations = static_cast<int>(parse_int(a, value(), 1, 1 << 20));
+    } else if (a == "--gbest-delay") {
+      pc.gbest_delay = static_cast<int>(parse_int(a, value(), 0, 1 << 20));
     } else if (a == "--pso-seed") {
       pc.seed = parse_u64(a, value());
     } else if (a == "--json") {

@@ -174,6 +174,7 @@ TEST(Pso, EvaluationsAndRandomWordsPerSolve) {
   for (auto [np, ni, nn] : {Size{16, 40, 24}, Size{5, 3, 2}, Size{1, 0, 0}, Size{2, 7, 0}, Size{1, 0, 3}}) {
     PsoConfig c;
     c.particles = np;
+    c.gbest_delay = std::min(c.gbest_delay, np);  // the delay is at most the swarm
     c.iterations = ni;
     c.pattern_iterations = nn;
     Pso pso(p, c);
@@ -247,6 +248,8 @@ TEST(Pso, RejectsBadConfig) {
       [](PsoConfig& c) { c.pattern_level_iterations = 0; },
       [](PsoConfig& c) { c.pattern_step = 0.0; },
       [](PsoConfig& c) { c.pattern_step = std::numeric_limits<double>::infinity(); },
+      [](PsoConfig& c) { c.gbest_delay = -1; },
+      [](PsoConfig& c) { c.gbest_delay = c.particles + 1; },
   };
   for (std::size_t k = 0; k < bad.size(); ++k) {
     PsoConfig c;
@@ -345,43 +348,44 @@ struct SpecPso {
     for (int q = 0; q < 3 && q < P; ++q)
       if (warm[q])
         for (int j = 0; j < 3; ++j) coords((*warm[q])[j], &X[q][3 * j]);
+    // Every evaluation, in order: pbest (iteration 0: always), then the running gbest (the
+    // first, then strictly smaller); hist[e] = the gbest position after evaluation e.
+    int g = 0;
+    double fg = std::numeric_limits<double>::infinity();
+    std::vector<std::array<double, 9>> hist;
+    std::array<double, 9> G{};   // the running gbest position
+    std::array<double, 9> Gs{};  // ... at the end of the previous iteration (gbest_delay 0)
+    auto commit = [&](int q, bool first) {
+      if (first || f[q] < fb[q]) fb[q] = f[q], Xb[q] = X[q], Ub[q] = U[q];
+      if (hist.empty() || fb[q] < fg) fg = fb[q], g = q, G = Xb[q];
+      hist.push_back(G);
+    };
+    auto seen = [&]() { return c.gbest_delay == 0 ? Gs : hist[hist.size() - static_cast<std::size_t>(c.gbest_delay)]; };
     for (int q = 0; q < P; ++q) {
       U[q] = repair(X[q], tt);
       V[q].fill(0.0);
       f[q] = m.cost(U[q]);
-      Xb[q] = X[q];
-      Ub[q] = U[q];
-      fb[q] = f[q];
+      commit(q, true);
     }
-    int g = 0;
-    double fg = std::numeric_limits<double>::infinity();
-    for (int q = 0; q < P; ++q)
-      if (fb[q] < fg) fg = fb[q], g = q;
     std::vector<double> trace{fg};
-    std::array<double, 9> G = Xb[g];
-    // After every iteration: personal bests, then the global best, traced.
-    auto bests = [&] {
-      for (int q = 0; q < P; ++q)
-        if (f[q] < fb[q]) fb[q] = f[q], Xb[q] = X[q], Ub[q] = U[q];
-      for (int q = 0; q < P; ++q)
-        if (fb[q] < fg) fg = fb[q], g = q;
-      G = Xb[g];
-      trace.push_back(fg);
-    };
+    Gs = G;
     for (int it = 1; it <= c.iterations; ++it) {
       for (int q = 0; q < P; ++q) {
+        const std::array<double, 9> xg = seen();
         for (int d = 0; d < 9; ++d) {
           const std::uint32_t w = lane[d].next();
           const double r1 = (w >> 16) / 65536.0, r2 = (w & 0xffff) / 65536.0;
-          double v = c.inertia * V[q][d] + c.c1 * r1 * (Xb[q][d] - X[q][d]) + c.c2 * r2 * (G[d] - X[q][d]);
+          double v = c.inertia * V[q][d] + c.c1 * r1 * (Xb[q][d] - X[q][d]) + c.c2 * r2 * (xg[d] - X[q][d]);
           v = std::min(std::max(v, -vmax), vmax);
           V[q][d] = v;
           X[q][d] = std::min(std::max(X[q][d] + v, lo), hi);
         }
         U[q] = repair(X[q], tt);
         f[q] = m.cost(U[q]);
+        commit(q, false);
       }
-      bests();
+      trace.push_back(fg);
+      Gs = G;
     }
     // Pattern search: moves of one step, +-delta on two of its three coordinates.
     const int pair[3][2] = {{0, 1}, {0, 2}, {1, 2}};
@@ -393,7 +397,7 @@ struct SpecPso {
       for (int q = 0; q < P; ++q) {
         for (auto& g9 : lane) g9.next();
         const int j = cand / 12, k = cand % 12;
-        X[q] = G;
+        X[q] = seen();
         for (int e = 0; e < 2; ++e) {
           double& xd = X[q][3 * j + pair[k / 4][e]];
           xd = std::min(std::max(xd + sign[k % 4][e] * delta, lo), hi);
@@ -401,8 +405,10 @@ struct SpecPso {
         U[q] = repair(X[q], tt);
         f[q] = m.cost(U[q]);
         cand = cand == 35 ? 0 : cand + 1;
+        commit(q, false);
       }
-      bests();
+      trace.push_back(fg);
+      Gs = G;
     }
     best = Ub[g];
     return trace;
@@ -415,10 +421,12 @@ TEST(Pso, MatchesTheSpecificationBitForBit) {
   const auto more = test::stress_requests(15, 36, p);
   reqs.insert(reqs.end(), more.begin(), more.end());
   struct Size {
-    int particles, iterations, pattern, level;
+    int particles, iterations, pattern, level, delay;
   };
-  for (Size z : {Size{16, 40, 24, 3}, Size{16, 64, 0, 3}, Size{7, 5, 9, 2}, Size{2, 3, 40, 1}}) {
+  for (Size z : {Size{16, 40, 24, 3, 0}, Size{16, 64, 0, 3, 4}, Size{7, 5, 9, 2, 7}, Size{2, 3, 40, 1, 1},
+                 Size{8, 22, 20, 3, 4}, Size{8, 22, 20, 3, 0}}) {
     PsoConfig c;
+    c.gbest_delay = z.delay;
     c.particles = z.particles;
     c.iterations = z.iterations;
     c.pattern_iterations = z.pattern;
@@ -442,6 +450,25 @@ TEST(Pso, MatchesTheSpecificationBitForBit) {
       prev = res.plan;
     }
   }
+}
+
+// The delayed gbest is a different algorithm from the synchronous one (the same lanes, the same
+// initial swarm): their results differ on some requests, and neither is worse on most.
+TEST(Pso, DelayedGbestChangesTheSearch) {
+  const VehicleParams p;
+  const auto reqs = test::realistic_like(40, 37, p);
+  PsoConfig sync, delayed;
+  sync.gbest_delay = 0;
+  delayed.gbest_delay = 4;
+  Pso a(p, sync), b(p, delayed);
+  int differ = 0;
+  for (const auto& r : reqs) {
+    const MpcModel m(r, p);
+    const PsoResult ra = a.solve(m, std::nullopt), rb = b.solve(m, std::nullopt);
+    differ += ra.cost != rb.cost;
+    EXPECT_EQ(ra.evaluations, rb.evaluations);
+  }
+  EXPECT_GT(differ, 0);
 }
 
 }  // namespace

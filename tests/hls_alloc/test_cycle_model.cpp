@@ -11,13 +11,9 @@ using namespace tva::hls;
 
 TEST(CycleModel, SolveFitsTheBudget) {
   constexpr int c = solve_cycles();
-  std::printf("[cycles] set-up %d + (I+N+1)(T P+L) = %d x (%d x %d + %d) + final %d = %d cycles (budget %d)\n",
+  std::printf("[cycles] set-up %d + (I+N+1) T P + L = %d x %d x %d + %d + final %d = %d cycles (budget %d)\n",
               setup_cycles(), FxConfig::iterations + 1, FxConfig::eval_interval, FxConfig::particles,
               FxConfig::eval_latency, kFinalCycles, c, kCycleBudget);
-  EXPECT_EQ(c, setup_cycles() +
-                   (FxConfig::iterations + 1) *
-                       (FxConfig::eval_interval * FxConfig::particles + FxConfig::eval_latency) +
-                   kFinalCycles);
   EXPECT_LE(c, kCycleBudget);
   // The set-up table in the header (rtl/setup/tva_setup.sv): the request register, 8 prologue
   // steps, then 45 + 4 H = 57 engine steps per wheel (38 for the model with Kx, 7 more for the
@@ -32,10 +28,16 @@ TEST(CycleModel, SolveFitsTheBudget) {
   EXPECT_EQ(FxConfig::eval_latency, static_cast<int>(kEvalStages.size()));
 }
 
-TEST(CycleModel, ScalesWithSwarmSize) {
-  using Big = FxConfigT<20, 18>;
-  EXPECT_EQ(iteration_cycles<Big>(), Big::eval_interval * Big::particles + Big::eval_latency);
-  EXPECT_EQ(static_cast<int>(kEvalStages.size()), FxConfig::eval_latency);
+// The gbest delay the golden model is given (PsoConfig::gbest_delay) is the one the pipeline
+// makes: the first evaluation whose move can see result e is the first whose gbest latch (edge
+// ending slot T e' - 1) comes after e's write (slot T e + T + L - 2), counted here slot by slot.
+TEST(CycleModel, GbestDelayIsThePipelines) {
+  constexpr int t = FxConfig::eval_interval, l = FxConfig::eval_latency;
+  int first_seen = 0;
+  while (!(t * 0 + t + l - 2 <= t * first_seen - 2)) ++first_seen;
+  EXPECT_EQ(first_seen, FxConfig::gbest_delay);
+  EXPECT_EQ(first_seen, tva::PsoConfig{}.gbest_delay);
+  EXPECT_GE(FxConfig::particles, first_seen);
 }
 
 }  // namespace

@@ -292,7 +292,7 @@ proc shifted_target {} {
   set text [read $f]
   close $f
   set ii [expr {$tva(eval_interval) + 1}]
-  set iter [expr {$tva(particles) * $ii + $tva(eval_latency)}]
+  set iter [expr {$tva(particles) * $ii}]
   set solve [expr {$tva(solve_cycles) + ($tva(iterations) + 1) * ($iter - $tva(iteration_cycles))}]
   append text "# shifted by tests/hls_directives/check_catapult.tcl\n"
   append text "set ::tva(eval_interval) $ii\nset ::tva(iteration_cycles) $iter\n"

@@ -2,6 +2,7 @@
 // (golden/alloc/pso.hpp), and r_hi / r_lo against golden rng_hi16 / rng_lo16.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -104,6 +105,7 @@ TEST(PsoRngBank, EqualsTheGoldenPsoLaneStreamsOverSolves) {
                  Size{3, 2, 5}}) {
     PsoConfig c;
     c.particles = s.particles;
+    c.gbest_delay = std::min(c.gbest_delay, s.particles);  // the delay is at most the swarm
     c.iterations = s.iterations;
     c.pattern_iterations = s.pattern;
     Pso pso(p, c);
@@ -142,6 +144,7 @@ TEST(PsoRngBank, FirstWordsGiveTheGoldenInitialPosition) {
   const VehicleParams p;
   PsoConfig c;
   c.particles = 1;
+  c.gbest_delay = 1;  // the delay is at most the swarm
   c.iterations = 0;
   c.pattern_iterations = 0;
   const double lo = -2.0 * p.te_max, hi = 2.0 * p.te_max, range = hi - lo;  // as golden

@@ -74,18 +74,22 @@ TEST(RtlBoard, ClosedLoopOverTheLinkEqualsCsimAtEveryStep) {
   // Only the first request carries t_prev (the plant's initial torques; the board holds zeros).
   EXPECT_EQ(st.long_requests, 1u);
   // Latency at 921,600 baud: 30 + 15 characters of 10 bits (first request bit to last response
-  // bit) plus the part of the solve that SOF, SEQ and LEN of the response do not cover (they go
-  // out while the allocator solves; tva_board_top.sv), within one character;
-  // deterministic, so min = max for the short requests (the first, long request is
-  // kRequestTprevFrameBytes - kRequestFrameBytes = 9 characters longer).
+  // bit) plus the part of the solve that the response's first bytes do not cover: SOF, SEQ and
+  // LEN go out while the allocator solves, STATUS after them once the set-up has it
+  // (tva_board_top.sv), within one character; deterministic, so min = max for the short
+  // requests (the first, long request is kRequestTprevFrameBytes - kRequestFrameBytes = 9
+  // characters longer).
   ASSERT_GT(st.latency_count, 0u);
   const double char_us = 1e6 * hl::kBitsPerChar / static_cast<double>(hl::kBaudFast);
   const double frames_us = (hl::kRequestFrameBytes + hl::kResponseFrameBytes) * char_us;
-  const double solve_us = 1e6 * hls::solve_cycles() / static_cast<double>(hl::kBoardClockHz);
-  const double exposed_us = std::max(0.0, solve_us - hl::kHeaderBytes * char_us);
+  const double clk_us = 1e6 / static_cast<double>(hl::kBoardClockHz);
+  const double solve_us = hls::solve_cycles() * clk_us;
+  const double status_end_us =
+      std::max(hl::kHeaderBytes * char_us, hls::setup_cycles() * clk_us) + hl::kStatusBytes * char_us;
+  const double exposed_us = std::max(0.0, solve_us - status_end_us);
   std::printf("[link] loop latency %.1f us at %ld baud: frames %.1f us + solve %.1f us less the "
-              "response header %.1f us\n", st.latency_us_min, static_cast<long>(hl::kBaudFast),
-              frames_us, solve_us, hl::kHeaderBytes * char_us);
+              "response's first %d bytes %.1f us\n", st.latency_us_min, static_cast<long>(hl::kBaudFast),
+              frames_us, solve_us, hl::kBytesDuringSolve, status_end_us);
   EXPECT_GT(st.latency_us_min, frames_us + exposed_us - char_us);
   EXPECT_LT(st.latency_us_min, frames_us + exposed_us + char_us);
   const int extra_chars = hl::kRequestTprevFrameBytes - hl::kRequestFrameBytes;

@@ -37,12 +37,13 @@ constexpr int kI = Cfg::iterations;
 constexpr int kD = Cfg::dims;
 constexpr int kL = Cfg::eval_latency;
 // Edges from the one that samples start_i (edge 1) to the one after which done_o is 1.
-constexpr int kSolveEdges = (kI + 1) * iteration_cycles<Cfg>() + kFinalCycles;
+constexpr int kSolveEdges = swarm_cycles<Cfg>() + kFinalCycles;
 static_assert(kSolveEdges == solve_cycles<Cfg>() - setup_cycles());
-// iter_valid_o of iteration it is 1 after edge (it + 1) (T P + L) (tva_swarm.sv schedule: the
-// last write of an iteration is at its slot T P + L - 2, slots start at edge 2).
-constexpr int iter_edge(int it) { return (it + 1) * (Cfg::eval_interval * kP + kL); }
-static_assert(iter_edge(0) == iteration_cycles<Cfg>());
+// iter_valid_o of iteration it is 1 after edge (it + 1) T P + L (tva_swarm.sv schedule: the last
+// evaluation e = (it + 1) P - 1 of the iteration is written at slot T e + T + L - 2, slots start
+// at edge 2; the feed does not wait for it).
+constexpr int iter_edge(int it) { return (it + 1) * Cfg::eval_interval * kP + kL; }
+static_assert(iter_edge(Cfg::iterations) == kSolveEdges - 2, "the last write, then the ub read and the output");
 constexpr int kDrawsPerSolve = kP * (kI + 1);
 
 
