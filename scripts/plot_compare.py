@@ -252,7 +252,7 @@ def panel_latency(ax, axd, report):
         axd.set_xlim(0, hi * 1.3)
         r = fast[0]
         axd.set_xlabel("time from the first request bit [us]" +
-                       (f"\nthe response header goes out during the solve ({r['overlap']:.0f} of "
+                       (f"\nthe response's header and STATUS go out during the solve ({r['overlap']:.0f} of "
                         f"{r['solve']:.0f} us)" if r["overlap"] > 0 else ""))
     else:
         axd.set_axis_off()

@@ -614,7 +614,8 @@ class PsoMpcT {
     // depth in particles): ring_[e mod G], written by that commit, overwritten by e's own.
     int g = 0;
     CostT fg = 0;
-    PosT xg[D] = {};
+    PosT xg[D];
+    for (int d = 0; d < D; ++d) xg[d] = 0;  // written by the first commit (e = 0) before any read
     int e = 0;
     auto commit = [&](int p, bool first) {
       if (first || f_[p] < fb_[p]) {
