@@ -14,11 +14,14 @@
 #                     TVA_CAMPAIGN_BENCH=0
 # --full (or TVA_FULL=1) runs the campaigns' full profiles: Table 2 on all four double lane
 # changes (404 runs) and the synthesis of four word-length variants (about 1.5 minutes each).
-# TVA_QUARTUS_PROJECT=<dir> adds a compiled Quartus project's figures.
+# TVA_QUARTUS_PROJECT=<dir> adds a compiled Quartus project's figures. TVA_AC_TYPES_DIR=<ac_types
+# include folder> also builds the fixed-point C++ against the real ac_types (build/ac_types) and
+# adds report.json "ac_types": both implementations' results compared, and their C-simulation
+# speed side by side.
 #   scripts/run.sh [--help] [--full] [extra arguments passed to tva_report]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-case "${1:-}" in -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 PROFILE=default
 if [ "${1:-}" = --full ]; then PROFILE=full; shift; fi
 [ "${TVA_FULL:-0}" = 0 ] || PROFILE=full
@@ -107,5 +110,19 @@ fi
 if [ "${TVA_CAMPAIGN_BENCH:-1}" != 0 ]; then
   /usr/bin/python3 "$ROOT/scripts/campaign/bench_campaign.py" --build "$ROOT/build" \
     --work "$ROOT/build/campaigns/bench" --report "$OUT" > /dev/null
+fi
+if [ -n "${TVA_AC_TYPES_DIR:-}" ]; then
+  # The same C++ against the real ac_types: the comparison dumps run one after the other (-j 1),
+  # so that their times per solve are measured side by side on an otherwise idle pool.
+  if [ ! -f "$TVA_AC_TYPES_DIR/ac_fixed.h" ]; then
+    echo "run.sh: TVA_AC_TYPES_DIR=$TVA_AC_TYPES_DIR holds no ac_fixed.h" >&2
+    exit 2
+  fi
+  tva_build "$ROOT/build/ac_types" -DTVA_AC_TYPES_DIR="$TVA_AC_TYPES_DIR" -DTVA_BUILD_RTL=OFF \
+    -DTVA_BUILD_TOOLS=OFF -DTVA_AC_COMPARE_WITH="$ROOT/build/tests/ac_compare/tva_ac_dump"
+  (cd "$ROOT/build/ac_types" && ctest -j 1 -R '^ac_compare' --output-on-failure) \
+    || echo "run.sh: the two ac type implementations DIFFER (build/ac_types, ctest -R ac_compare)" >&2
+  /usr/bin/python3 "$ROOT/scripts/merge_ac_types.py" --report "$OUT" \
+    --dumps "$ROOT/build/ac_types/tests/ac_compare" || true
 fi
 echo "report: $OUT/report.md"

@@ -29,6 +29,7 @@ foreach(_part hls_uart hls_link tb_link)
   endif()
 endforeach()
 add_subdirectory(tb)
+add_subdirectory(ac_compare)
 # Built against the real ac_types headers (-DTVA_AC_TYPES_DIR): the fixed-point suites carry the
 # label ac_types (scripts/test.sh runs them in a tree of their own).
 if(TVA_AC_TYPES_DIR)

@@ -206,6 +206,18 @@ constexpr int cmp_scaled(wide a, long long fa, wide b, long long fb) {
   return cmp(t, b);
 }
 
+// ---- division -----------------------------------------------------------------------------------
+// Quotient of two canonical patterns (signedness sa, sb), truncated toward zero as ac_types'
+// ac_int division does (the caller canonicalises it into the result type). ac_types leaves a
+// zero divisor undefined; here it gives 0.
+constexpr u128 div_trunc(u128 a, bool sa, u128 b, bool sb) {
+  const bool na = pattern_neg(a, sa), nb = pattern_neg(b, sb);
+  const u128 ma = na ? u128(0) - a : a, mb = nb ? u128(0) - b : b;
+  if (mb == 0) return u128(0);
+  const u128 q = ma / mb;
+  return na != nb ? u128(0) - q : q;
+}
+
 // ---- the one quantisation + overflow routine ---------------------------------------------------
 // Converts the exact value v * 2^lshift (source LSB units rescaled to target LSB units; a negative
 // lshift drops -lshift bits) into a (W, S, Q, O) target and returns the canonical target pattern.
@@ -339,6 +351,11 @@ struct fx_rt {
   static constexpr int logic_i = imax(I + ((S2 && !S) ? 1 : 0), I2 + ((S && !S2) ? 1 : 0));
   static constexpr int logic_w = logic_i + imax(F, F2);
   static constexpr bool logic_s = S || S2;
+  // Division (ac_fixed.h rt::div): the numerator gains max(F2, 0) fractional bits, the quotient
+  // of the patterns is truncated toward zero.
+  static constexpr int div_w = W + imax(F2, 0) + (S2 ? 1 : 0);
+  static constexpr int div_i = I + F2 + (S2 ? 1 : 0);
+  static constexpr bool div_s = S || S2;
 };
 
 // Friend gateway: free operator templates read and build bit patterns through it.

@@ -79,6 +79,10 @@ class ac_fixed {
     static constexpr int logic_w = fr::logic_w;
     static constexpr int logic_i = fr::logic_i;
     static constexpr bool logic_s = fr::logic_s;
+    static constexpr int div_w = fr::div_w;
+    static constexpr int div_i = fr::div_i;
+    static constexpr bool div_s = fr::div_s;
+    typedef ac_fixed<div_w, div_i, div_s> div;
     typedef ac_fixed<mult_w, mult_i, mult_s> mult;
     typedef ac_fixed<plus_w, plus_i, plus_s> plus;
     typedef ac_fixed<minus_w, minus_i, minus_s> minus;
@@ -178,6 +182,7 @@ class ac_fixed {
   TVA_AC_FIXED_ASSIGN_OP(+=, +)
   TVA_AC_FIXED_ASSIGN_OP(-=, -)
   TVA_AC_FIXED_ASSIGN_OP(*=, *)
+  TVA_AC_FIXED_ASSIGN_OP(/=, /)
   TVA_AC_FIXED_ASSIGN_OP(&=, &)
   TVA_AC_FIXED_ASSIGN_OP(|=, |)
   TVA_AC_FIXED_ASSIGN_OP(^=, ^)
@@ -344,6 +349,17 @@ constexpr typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::mult operator*(co
   using R = typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::mult;
   return tva_ac::access::make<R>(tva_ac::access::bits(a) * tva_ac::access::bits(b));
 }
+// Division as ac_types: the numerator's pattern with max(F2, 0) more fractional bits, divided by
+// the denominator's pattern, truncated toward zero, is the quotient's pattern in rt::div.
+template <int W, int I, bool S, ac_q_mode Q, ac_o_mode O, int W2, int I2, bool S2, ac_q_mode Q2, ac_o_mode O2>
+constexpr typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::div operator/(const ac_fixed<W, I, S, Q, O>& a,
+                                                                           const ac_fixed<W2, I2, S2, Q2, O2>& b) {
+  using R = typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::div;
+  constexpr int F2 = W2 - I2, Ext = F2 > 0 ? F2 : 0;
+  static_assert(W + Ext <= tva_ac::kMaxWidth, "ac_fixed division: the extended numerator exceeds 128 bits");
+  return tva_ac::access::make<R>(
+      tva_ac::div_trunc(tva_ac::shl(tva_ac::access::bits(a), Ext), S, tva_ac::access::bits(b), S2));
+}
 #define TVA_AC_FIXED_ALIGNED_OP(OP, KIND)                                                                       \
   template <int W, int I, bool S, ac_q_mode Q, ac_o_mode O, int W2, int I2, bool S2, ac_q_mode Q2, ac_o_mode O2> \
   constexpr typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::KIND operator OP(                              \
@@ -397,6 +413,7 @@ TVA_AC_FIXED_REL_OP(>=)
     return tva_ac::as_fixed(a) OP b;                                                    \
   }
 TVA_AC_FIXED_MIXED_OP(*)
+TVA_AC_FIXED_MIXED_OP(/)
 TVA_AC_FIXED_MIXED_OP(+)
 TVA_AC_FIXED_MIXED_OP(-)
 TVA_AC_FIXED_MIXED_OP(&)

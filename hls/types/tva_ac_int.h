@@ -71,6 +71,9 @@ class ac_int {
     static constexpr bool minus_s = fr::minus_s;
     static constexpr int logic_w = fr::logic_w;
     static constexpr bool logic_s = fr::logic_s;
+    static constexpr int div_w = W + (S2 ? 1 : 0);  // ac_int.h rt::div
+    static constexpr bool div_s = S || S2;
+    typedef ac_int<div_w, div_s> div;
     typedef ac_int<mult_w, mult_s> mult;
     typedef ac_int<plus_w, plus_s> plus;
     typedef ac_int<minus_w, minus_s> minus;
@@ -163,6 +166,11 @@ class ac_int {
     return *this;
   }
   template <int W2, bool S2>
+  constexpr ac_int& operator/=(const ac_int<W2, S2>& b) {
+    *this = *this / b;
+    return *this;
+  }
+  template <int W2, bool S2>
   constexpr ac_int& operator&=(const ac_int<W2, S2>& b) {
     set_bits(v_ & b.v_);
     return *this;
@@ -188,6 +196,11 @@ class ac_int {
   template <tva_ac::c_integer T>
   constexpr ac_int& operator*=(T b) {
     return *this *= ac_int<tva_ac::c_int_traits<T>::W, tva_ac::c_int_traits<T>::S>(b);
+  }
+  template <tva_ac::c_integer T>
+  constexpr ac_int& operator/=(T b) {
+    *this = *this / b;
+    return *this;
   }
   template <tva_ac::c_integer T>
   constexpr ac_int& operator&=(T b) {
@@ -359,6 +372,12 @@ constexpr typename ac_int<W, S>::template rt<W2, S2>::mult operator*(const ac_in
   using R = typename ac_int<W, S>::template rt<W2, S2>::mult;
   return tva_ac::access::make<R>(tva_ac::access::bits(a) * tva_ac::access::bits(b));
 }
+// Division truncated toward zero (C's rule), result rt<W2,S2>::div.
+template <int W, bool S, int W2, bool S2>
+constexpr typename ac_int<W, S>::template rt<W2, S2>::div operator/(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
+  using R = typename ac_int<W, S>::template rt<W2, S2>::div;
+  return tva_ac::access::make<R>(tva_ac::div_trunc(tva_ac::access::bits(a), S, tva_ac::access::bits(b), S2));
+}
 template <int W, bool S, int W2, bool S2>
 constexpr typename ac_int<W, S>::template rt<W2, S2>::plus operator+(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
   using R = typename ac_int<W, S>::template rt<W2, S2>::plus;
@@ -426,6 +445,7 @@ constexpr bool operator>=(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
     return ac_int<tva_ac::c_int_traits<T>::W, tva_ac::c_int_traits<T>::S>(a) OP b;   \
   }
 TVA_AC_INT_C_BINOP(*)
+TVA_AC_INT_C_BINOP(/)
 TVA_AC_INT_C_BINOP(+)
 TVA_AC_INT_C_BINOP(-)
 TVA_AC_INT_C_BINOP(&)

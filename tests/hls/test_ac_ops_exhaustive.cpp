@@ -1,5 +1,5 @@
 // Exhaustive operator tests for small widths: every operand pair of a grid of ac_fixed / ac_int
-// types (widths 1..8, I < 0, I > W, both signednesses) through + - * (and & | ^ for ac_int), the
+// types (widths 1..8, I < 0, I > W, both signednesses) through + - * / (and & | ^ for ac_int), the
 // six comparisons, unary minus, shifts and compound assignment, against exact integer arithmetic.
 // The result type of every operator is checked at compile time against the ac_types rules
 // written out again here.
@@ -57,6 +57,13 @@ void fixed_pair(Tally& tally) {
   static_assert(std::is_same_v<M, typename A::template rt<Wb, Ib, Sb>::mult>, "rt::mult");
   static_assert(std::is_same_v<P, typename A::template rt<Wb, Ib, Sb>::plus>, "rt::plus");
   static_assert(std::is_same_v<D, typename A::template rt<Wb, Ib, Sb>::minus>, "rt::minus");
+  // Division (ac_fixed.h rt::div): the numerator gains max(Fb, 0) fractional bits and the quotient
+  // of the patterns is truncated toward zero.
+  using Q = decltype(A() / B());
+  constexpr int Ext = imax(Fb, 0);
+  static_assert(Q::width == Wa + Ext + (Sb ? 1 : 0) && Q::i_width == Ia + Fb + (Sb ? 1 : 0) && Q::sign == (Sa || Sb),
+                "div type");
+  static_assert(std::is_same_v<Q, typename A::template rt<Wb, Ib, Sb>::div>, "rt::div");
 
   const std::string names = acref::type_name<A>() + " op " + acref::type_name<B>();
   for (long long pa = 0; pa < (1LL << Wa); ++pa) {
@@ -69,6 +76,15 @@ void fixed_pair(Tally& tally) {
       TVA_CHECK_EQ(acref::raw(a * b), i128(na) * nb, names << " * at " << na << "," << nb);
       TVA_CHECK_EQ(acref::raw(a + b), sa + sb, names << " + at " << na << "," << nb);
       TVA_CHECK_EQ(acref::raw(a - b), sa - sb, names << " - at " << na << "," << nb);
+      if (nb != 0) {
+        // C++ division truncates toward zero, as ac_types' does.
+        const i128 q = (i128(na) << Ext) / nb;
+        TVA_CHECK_EQ(acref::raw(a / b), q, names << " / at " << na << "," << nb);
+        A x = a;
+        x /= b;  // the quotient (Fa + Ext - Fb fractional bits) into A's: floor, then wrap
+        TVA_CHECK_EQ(acref::raw(x), acref::ref_overflow<i128>(q >> (Ext - Fb), Wa, Sa, AC_WRAP),
+                     names << " /= at " << na << "," << nb);
+      }
       const int c = acref::ref_cmp(na, Fa, nb, Fb);
       const int got = (a == b) | ((a != b) << 1) | ((a < b) << 2) | ((a <= b) << 3) | ((a > b) << 4) | ((a >= b) << 5);
       const int want = (c == 0) | ((c != 0) << 1) | ((c < 0) << 2) | ((c <= 0) << 3) | ((c > 0) << 4) | ((c >= 0) << 5);
@@ -92,6 +108,8 @@ void int_pair(Tally& tally) {
   static_assert(D::width == wl + 1 && D::sign, "ac_int minus type");
   static_assert(L::width == wl && L::sign == (Sa || Sb), "ac_int logic type");
   static_assert(std::is_same_v<L, decltype(A() | B())> && std::is_same_v<L, decltype(A() ^ B())>, "logic types");
+  using Q = decltype(A() / B());
+  static_assert(Q::width == Wa + (Sb ? 1 : 0) && Q::sign == (Sa || Sb), "ac_int div type");
 
   for (long long pa = 0; pa < (1LL << Wa); ++pa) {
     const long long na = signed_value<A>(pa);
@@ -105,6 +123,12 @@ void int_pair(Tally& tally) {
       TVA_CHECK_EQ((a & b).to_int64(), na & nb, "ac_int & " << na << "," << nb);
       TVA_CHECK_EQ((a | b).to_int64(), na | nb, "ac_int | " << na << "," << nb);
       TVA_CHECK_EQ((a ^ b).to_int64(), na ^ nb, "ac_int ^ " << na << "," << nb);
+      if (nb != 0) {
+        TVA_CHECK_EQ((a / b).to_int64(), na / nb, "ac_int / " << na << "," << nb);
+        A y = a;
+        y /= b;
+        TVA_CHECK_EQ(y.to_int64(), acref::ref_overflow<i128>(na / nb, Wa, Sa, AC_WRAP), "ac_int /= " << na << "," << nb);
+      }
       const int got = (a == b) | ((a != b) << 1) | ((a < b) << 2) | ((a <= b) << 3) | ((a > b) << 4) | ((a >= b) << 5);
       const int want = (na == nb) | ((na != nb) << 1) | ((na < nb) << 2) | ((na <= nb) << 3) | ((na > nb) << 4) | ((na >= nb) << 5);
       TVA_CHECK_EQ(got, want, "ac_int comparisons at " << na << "," << nb);
@@ -130,6 +154,8 @@ void mixed_pair(Tally& tally) {
   static_assert(std::is_same_v<decltype(B() * A()), decltype(BF() * A())>, "ac_int * fixed type");
   static_assert(std::is_same_v<decltype(A() + B()), decltype(A() + BF())>, "fixed + ac_int type");
   static_assert(std::is_same_v<decltype(B() - A()), decltype(BF() - A())>, "ac_int - fixed type");
+  static_assert(std::is_same_v<decltype(A() / B()), decltype(A() / BF())>, "fixed / ac_int type");
+  static_assert(std::is_same_v<decltype(B() / A()), decltype(BF() / A())>, "ac_int / fixed type");
   constexpr int Fa = frac_bits<A>();
   for (long long pa = 0; pa < (1LL << A::width); ++pa) {
     const long long na = signed_value<A>(pa);
@@ -142,6 +168,11 @@ void mixed_pair(Tally& tally) {
       TVA_CHECK_EQ(acref::raw(b * a), i128(na) * nb, "mixed * (reversed) " << na << "," << nb);
       TVA_CHECK_EQ(acref::raw(a + b), na + sb, "mixed + " << na << "," << nb);
       TVA_CHECK_EQ(acref::raw(b - a), sb - na, "mixed - (reversed) " << na << "," << nb);
+      if (nb != 0) TVA_CHECK_EQ(acref::raw(a / b), i128(na) / nb, "mixed / " << na << "," << nb);
+      if (na != 0) {
+        constexpr int ExtA = imax(Fa, 0);
+        TVA_CHECK_EQ(acref::raw(b / a), (i128(nb) << ExtA) / na, "mixed / (reversed) " << na << "," << nb);
+      }
       const int c = acref::ref_cmp(na, Fa, nb, 0);
       TVA_CHECK_EQ((a < b) + 2 * (a == b) + 4 * (b < a), (c < 0) + 2 * (c == 0) + 4 * (c > 0), "mixed compare " << na << "," << nb);
     }
@@ -165,6 +196,8 @@ void with_c_int(Tally& tally) {
       TVA_CHECK_EQ(acref::raw(k * a), i128(na) * k, "int * fixed " << na << "," << k);
       TVA_CHECK_EQ(acref::raw(a + k), na + (i128(k) << Fa), "fixed + int " << na << "," << k);
       TVA_CHECK_EQ(acref::raw(k - a), (i128(k) << Fa) - na, "int - fixed " << na << "," << k);
+      if (k != 0) TVA_CHECK_EQ(acref::raw(a / k), i128(na) / k, "fixed / int " << na << "," << k);
+      if (na != 0) TVA_CHECK_EQ(acref::raw(k / a), (i128(k) << Fa) / na, "int / fixed " << na << "," << k);
       const int c = acref::ref_cmp(na, Fa, k, 0);
       TVA_CHECK_EQ((a < k) + 2 * (a == k) + 4 * (k < a) + 8 * (a >= k), (c < 0) + 2 * (c == 0) + 4 * (c > 0) + 8 * (c >= 0),
                    "fixed vs int compare " << na << "," << k);
