@@ -287,6 +287,73 @@ constexpr u128 convert(wide v, long long lshift, bool sat_gate, bool sym_src) {
   }
 }
 
+// convert() for a source of at most 62 bits whose value, rescaled by 2^L (L >= -61), fits 62
+// bits, into a target of at most 62 bits: the same rules on a native 64-bit integer (the
+// fixed-point C simulation's common case). `src` is the canonical source pattern.
+template <int W, bool S, ac_q_mode Q, ac_o_mode O, long long L, bool S2>
+constexpr u128 convert64(u128 src, bool sat_gate) {
+  static_assert(W <= 62 && L >= -61, "convert64: the native path needs room in 64 bits");
+  const long long x = S2 ? static_cast<long long>(static_cast<i128>(src)) : static_cast<long long>(src);
+  long long r;
+  if constexpr (L >= 0) {
+    r = static_cast<long long>(static_cast<unsigned long long>(x) << L);  // exact: fits 62 bits
+  } else {
+    constexpr int k = static_cast<int>(-L);
+    const bool qb = ((x >> (k - 1)) & 1) != 0;
+    const bool rb = (x & ((1LL << (k - 1)) - 1)) != 0;
+    const bool sn = x < 0;
+    r = x >> k;  // floor
+    const bool lsb = (r & 1) != 0;
+    bool up = false;
+    switch (Q) {
+      case AC_TRN: up = false; break;
+      case AC_RND: up = qb; break;
+      case AC_TRN_ZERO: up = sn && (qb || rb); break;
+      case AC_RND_ZERO: up = qb && (sn || rb); break;
+      case AC_RND_INF: up = qb && (!sn || rb); break;
+      case AC_RND_MIN_INF: up = qb && rb; break;
+      case AC_RND_CONV: up = qb && (lsb || rb); break;
+      case AC_RND_CONV_ODD: up = qb && (!lsb || rb); break;
+    }
+    r += up ? 1 : 0;
+  }
+  const u128 wrapped = canon(static_cast<u128>(static_cast<i128>(r)), W, S);
+  if constexpr (O == AC_WRAP) {
+    return wrapped;
+  } else {
+    if (!sat_gate || r == 0) return wrapped;
+    constexpr long long kMax = S ? (1LL << (W - 1)) - 1 : (1LL << W) - 1;
+    constexpr long long kMin = S ? -(1LL << (W - 1)) : 0;
+    bool ovf = r > kMax || r < kMin;
+    if constexpr (O == AC_SAT_SYM && S) {
+      if (!ovf && S2 && r == kMin) ovf = true;
+    }
+    if (!ovf) return wrapped;
+    if constexpr (O == AC_SAT_ZERO) {
+      return u128(0);
+    } else {
+      if (r > 0) return max_pattern(W, S);
+      if constexpr (!S) {
+        return u128(0);
+      } else {
+        u128 mn = min_pattern(W, true);
+        if constexpr (O == AC_SAT_SYM) mn |= 1;
+        return mn;
+      }
+    }
+  }
+}
+
+// The low bits of a product, for a result of RW bits: a 64-bit product where that suffices.
+template <int RW>
+constexpr u128 mul_bits(u128 a, u128 b) {
+  if constexpr (RW <= 64) {
+    return static_cast<u128>(static_cast<std::uint64_t>(a) * static_cast<std::uint64_t>(b));
+  } else {
+    return a * b;
+  }
+}
+
 // Whether ac_types evaluates overflow when converting fixed (W2,I2,S2,*,O2) into (W,I,S,Q,O).
 template <int W, int I, bool S, ac_q_mode Q, ac_o_mode O, int W2, int I2, bool S2, ac_o_mode O2>
 constexpr bool sat_gate() {

@@ -48,8 +48,14 @@ class ac_fixed {
   // Pattern of a fixed source (W2, I2, S2, *, O2) converted into this type with Q and O.
   template <int W2, int I2, bool S2, ac_o_mode O2>
   static constexpr u128 convert_from(u128 src) {
-    return tva_ac::convert<W, S, Q, O>(tva_ac::make_wide(src, S2), static_cast<long long>(kF) - (W2 - I2),
-                                       tva_ac::sat_gate<W, I, S, Q, O, W2, I2, S2, O2>(), S2);
+    constexpr long long kL = static_cast<long long>(kF) - (W2 - I2);
+    if constexpr (W <= 62 && W2 <= 62 && kL >= -61 && W2 + (kL > 0 ? kL : 0) <= 62) {
+      // Both sides fit a 64-bit integer with room: the same rules in native arithmetic.
+      return tva_ac::convert64<W, S, Q, O, kL, S2>(src, tva_ac::sat_gate<W, I, S, Q, O, W2, I2, S2, O2>());
+    } else {
+      return tva_ac::convert<W, S, Q, O>(tva_ac::make_wide(src, S2), kL,
+                                         tva_ac::sat_gate<W, I, S, Q, O, W2, I2, S2, O2>(), S2);
+    }
   }
   // floor(value) modulo 2^128.
   constexpr u128 int_part() const { return kF >= 0 ? tva_ac::shr(v_, is_neg(), kF) : tva_ac::shl(v_, -static_cast<long long>(kF)); }
@@ -347,7 +353,7 @@ template <int W, int I, bool S, ac_q_mode Q, ac_o_mode O, int W2, int I2, bool S
 constexpr typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::mult operator*(const ac_fixed<W, I, S, Q, O>& a,
                                                                             const ac_fixed<W2, I2, S2, Q2, O2>& b) {
   using R = typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::mult;
-  return tva_ac::access::make<R>(tva_ac::access::bits(a) * tva_ac::access::bits(b));
+  return tva_ac::access::make<R>(tva_ac::mul_bits<R::width>(tva_ac::access::bits(a), tva_ac::access::bits(b)));
 }
 // Division as ac_types: the numerator's pattern with max(F2, 0) more fractional bits, divided by
 // the denominator's pattern, truncated toward zero, is the quotient's pattern in rt::div.
