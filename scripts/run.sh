@@ -114,12 +114,7 @@ fi
 if [ -n "${TVA_AC_TYPES_DIR:-}" ]; then
   # The same C++ against the real ac_types: the comparison dumps run one after the other (-j 1),
   # so that their times per solve are measured side by side on an otherwise idle pool.
-  if [ ! -f "$TVA_AC_TYPES_DIR/ac_fixed.h" ]; then
-    echo "run.sh: TVA_AC_TYPES_DIR=$TVA_AC_TYPES_DIR holds no ac_fixed.h" >&2
-    exit 2
-  fi
-  tva_build "$ROOT/build/ac_types" -DTVA_AC_TYPES_DIR="$TVA_AC_TYPES_DIR" -DTVA_BUILD_RTL=OFF \
-    -DTVA_BUILD_TOOLS=OFF -DTVA_AC_COMPARE_WITH="$ROOT/build/tests/ac_compare/tva_ac_dump"
+  tva_build_ac_types || exit 2
   (cd "$ROOT/build/ac_types" && ctest -j 1 -R '^ac_compare' --output-on-failure) \
     || echo "run.sh: the two ac type implementations DIFFER (build/ac_types, ctest -R ac_compare)" >&2
   /usr/bin/python3 "$ROOT/scripts/merge_ac_types.py" --report "$OUT" \

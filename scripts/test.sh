@@ -28,13 +28,7 @@ tva_build "$ROOT/build"
 # programs): the suites labelled ac_types, and the comparison of both type implementations
 # (tests/ac_compare: 40,000 responses, three closed loops, random operations).
 if [ -n "${TVA_AC_TYPES_DIR:-}" ]; then
-  if [ ! -f "$TVA_AC_TYPES_DIR/ac_fixed.h" ]; then
-    echo "test.sh: TVA_AC_TYPES_DIR=$TVA_AC_TYPES_DIR holds no ac_fixed.h" >&2
-    exit 2
-  fi
-  # ac_compare (label ac_types) compares this tree's tva_ac_dump with the Release tree's.
-  tva_build "$ROOT/build/ac_types" -DTVA_AC_TYPES_DIR="$TVA_AC_TYPES_DIR" -DTVA_BUILD_RTL=OFF \
-    -DTVA_BUILD_TOOLS=OFF -DTVA_AC_COMPARE_WITH="$ROOT/build/tests/ac_compare/tva_ac_dump"
+  tva_build_ac_types || exit 2
   (cd "$ROOT/build/ac_types" && ctest --output-on-failure -j "$JOBS" -L ac_types "${ARGS[@]}")
 else
   echo "test.sh: the ac_types leg is not run: TVA_AC_TYPES_DIR is not set (the include folder of" \

@@ -236,6 +236,41 @@ constexpr u128 div_trunc(u128 a, bool sa, u128 b, bool sb) {
 // pushed to -max by a SAT_SYM target with the same scale and as many integer bits.
 // For W = 1 signed SAT_SYM ac_types forms "-max" as min | 1, which is -1 (the only bit is the
 // sign bit); this routine does the same, so that type saturates like AC_SAT.
+// The pattern an overflowing value takes in a (W, S) target under O (not AC_WRAP): 0 for
+// SAT_ZERO, else the maximum for a positive value, the minimum (SAT_SYM: -max) for a negative one.
+template <int W, bool S, ac_o_mode O>
+constexpr u128 saturated(bool positive) {
+  if constexpr (O == AC_SAT_ZERO) {
+    return u128(0);
+  } else {
+    if (positive) return max_pattern(W, S);
+    if constexpr (!S) {
+      return u128(0);
+    } else {
+      u128 mn = min_pattern(W, true);
+      if constexpr (O == AC_SAT_SYM) mn |= 1;
+      return mn;
+    }
+  }
+}
+
+// Whether quantisation mode Q increments the truncated (floor) value, from qb (the first dropped
+// bit), rb (any other dropped bit), sn (the value is negative) and lsb (the lowest kept bit).
+template <ac_q_mode Q>
+constexpr bool round_up(bool qb, bool rb, bool sn, bool lsb) {
+  switch (Q) {
+    case AC_TRN: return false;
+    case AC_RND: return qb;
+    case AC_TRN_ZERO: return sn && (qb || rb);
+    case AC_RND_ZERO: return qb && (sn || rb);
+    case AC_RND_INF: return qb && (!sn || rb);
+    case AC_RND_MIN_INF: return qb && rb;
+    case AC_RND_CONV: return qb && (lsb || rb);
+    case AC_RND_CONV_ODD: return qb && (!lsb || rb);
+  }
+  return false;
+}
+
 template <int W, bool S, ac_q_mode Q, ac_o_mode O>
 constexpr u128 convert(wide v, long long lshift, bool sat_gate, bool sym_src) {
   wide r = v;
@@ -249,17 +284,7 @@ constexpr u128 convert(wide v, long long lshift, bool sat_gate, bool sym_src) {
     const bool sn = v.neg;
     r = asr(v, k);
     const bool lsb = (r.lo & 1) != 0;
-    bool up = false;
-    switch (Q) {
-      case AC_TRN: up = false; break;
-      case AC_RND: up = qb; break;
-      case AC_TRN_ZERO: up = sn && (qb || rb); break;
-      case AC_RND_ZERO: up = qb && (sn || rb); break;
-      case AC_RND_INF: up = qb && (!sn || rb); break;
-      case AC_RND_MIN_INF: up = qb && rb; break;
-      case AC_RND_CONV: up = qb && (lsb || rb); break;
-      case AC_RND_CONV_ODD: up = qb && (!lsb || rb); break;
-    }
+    const bool up = round_up<Q>(qb, rb, sn, lsb);
     if (up) r = inc(r);
   }
   const u128 wrapped = canon(shl(r.lo, s), W, S);
@@ -271,19 +296,7 @@ constexpr u128 convert(wide v, long long lshift, bool sat_gate, bool sym_src) {
     if constexpr (O == AC_SAT_SYM && S) {
       if (!ovf && sym_src && is_signed_min(r, s, W)) ovf = true;
     }
-    if (!ovf) return wrapped;
-    if constexpr (O == AC_SAT_ZERO) {
-      return u128(0);
-    } else {
-      if (!r.neg) return max_pattern(W, S);
-      if constexpr (!S) {
-        return u128(0);
-      } else {
-        u128 mn = min_pattern(W, true);
-        if constexpr (O == AC_SAT_SYM) mn |= 1;
-        return mn;
-      }
-    }
+    return ovf ? saturated<W, S, O>(!r.neg) : wrapped;
   }
 }
 
@@ -304,17 +317,7 @@ constexpr u128 convert64(u128 src, bool sat_gate) {
     const bool sn = x < 0;
     r = x >> k;  // floor
     const bool lsb = (r & 1) != 0;
-    bool up = false;
-    switch (Q) {
-      case AC_TRN: up = false; break;
-      case AC_RND: up = qb; break;
-      case AC_TRN_ZERO: up = sn && (qb || rb); break;
-      case AC_RND_ZERO: up = qb && (sn || rb); break;
-      case AC_RND_INF: up = qb && (!sn || rb); break;
-      case AC_RND_MIN_INF: up = qb && rb; break;
-      case AC_RND_CONV: up = qb && (lsb || rb); break;
-      case AC_RND_CONV_ODD: up = qb && (!lsb || rb); break;
-    }
+    const bool up = round_up<Q>(qb, rb, sn, lsb);
     r += up ? 1 : 0;
   }
   const u128 wrapped = canon(static_cast<u128>(static_cast<i128>(r)), W, S);
@@ -328,19 +331,7 @@ constexpr u128 convert64(u128 src, bool sat_gate) {
     if constexpr (O == AC_SAT_SYM && S) {
       if (!ovf && S2 && r == kMin) ovf = true;
     }
-    if (!ovf) return wrapped;
-    if constexpr (O == AC_SAT_ZERO) {
-      return u128(0);
-    } else {
-      if (r > 0) return max_pattern(W, S);
-      if constexpr (!S) {
-        return u128(0);
-      } else {
-        u128 mn = min_pattern(W, true);
-        if constexpr (O == AC_SAT_SYM) mn |= 1;
-        return mn;
-      }
-    }
+    return ovf ? saturated<W, S, O>(r > 0) : wrapped;
   }
 }
 
