@@ -56,16 +56,20 @@ struct MpcConfig {
 // --inertia W --vmax-frac V --c1 C1 --c2 C2 --pattern N --pattern-step S`). Gap = 100 (J_pso -
 // J*) / J*; "ctrl" = relative to J* minus the unavoidable common-mode energy.
 //   P x I    w     vmax  c1/c2          N  step   median    p99     max    | ctrl p99
-//   16 x 64  0.7298 0.25 1.496/1.496    0  -      0.011 %   3.82 %  36.7 % | 7.40 %
-//   32 x 32  0.7298 0.25 1.496/1.496    0  -      0.120 %   7.64 %  35.5 % | 23.1 %
-//   16 x 64  0.60   0.05 1.2/1.8        0  -      0.0002 %  1.31 %  9.7 %  | 2.27 %
-//   20 x 50  0.60   0.05 1.2/1.8        0  -      0.0011 %  1.57 %  6.9 %  | 2.42 %
-//   32 x 32  0.55   0.05 1.2/1.8        0  -      0.0058 %  2.19 %  7.8 %  | 3.84 %
-//   16 x 40  0.60   0.05 1.2/1.8        24 32 Nm  0.0002 %  0.48 %  5.2 %  | 0.52 %
-//   16 x 40  0.60   0.05 1.2/1.8        24 64 Nm  0.0005 %  0.044 % 1.16 % | 0.11 %
-//   16 x 34  0.60   0.05 1.2/1.8        30 48 Nm  0.0000 %  0.30 %  4.4 %  | 0.36 %  <- chosen
+//   16 x 64  0.7298 0.25 1.496/1.496    0  -      0.010 %   3.27 %  11.3 % | 6.95 %
+//   32 x 32  0.7298 0.25 1.496/1.496    0  -      0.118 %   6.90 %  20.2 % | 22.1 %
+//   16 x 64  0.60   0.05 1.2/1.8        0  -      0.0001 %  0.78 %  2.5 %  | 1.36 %
+//   20 x 50  0.60   0.05 1.2/1.8        0  -      0.0008 %  1.01 %  5.2 %  | 1.63 %
+//   32 x 32  0.55   0.05 1.2/1.8        0  -      0.0046 %  1.39 %  6.9 %  | 2.64 %
+//   16 x 40  0.60   0.05 1.2/1.8        24 32 Nm  0.0001 %  0.17 %  1.40 % | 0.18 %
+//   16 x 40  0.60   0.05 1.2/1.8        24 64 Nm  0.0003 %  0.014 % 0.28 % | 0.066 %
+//   16 x 34  0.60   0.05 1.2/1.8        30 48 Nm  0.0000 %  0.091 % 1.20 % | 0.096 %  <- chosen
 //   (N = pattern iterations, 3 per step size; every row has 1,040 evaluations except the
-//   32 x 32 ones.)
+//   32 x 32 ones; every row with the delayed gbest, gbest_delay = 4. 16 x 40 + 24 from 64 Nm has
+//   the smaller gap on these requests, but in the closed loop its J3e is 766,544 on
+//   dlc_mu0.3_60kmh (above sca's 758,607) and 1.456e6 on dlc_mu0.3_60kmh_grip, against the
+//   chosen setting's 746,526 and 1.414e6: `tva_sim --scenario S --allocator mpc_golden
+//   --particles 16 --iterations 40 --pattern 24 --pattern-step 64`.)
 // Low inertia and a tight velocity clamp suit this convex cost with good warm starts; c2 > c1
 // pulls harder to the global best.
 // CHOSEN 16 x (1 + 34 + 30): 34 swarm moves, then 30 pattern iterations from 48 Nm, 1,040

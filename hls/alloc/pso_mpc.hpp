@@ -612,10 +612,10 @@ class PsoMpcT {
     // it = 0 or cost < fb[p], then the running gbest (the first evaluation, then strict <). A move
     // sees the running gbest after the commit of e - G (G = Cfg::gbest_delay, the pipeline's
     // depth in particles): ring_[e mod G], written by that commit, overwritten by e's own.
+    // The running gbest position is always xb_[g]: a gbest particle that improves its pbest
+    // improves on fg too, and stays the gbest.
     int g = 0;
     CostT fg = 0;
-    PosT xg[D];
-    for (int d = 0; d < D; ++d) xg[d] = 0;  // written by the first commit (e = 0) before any read
     int e = 0;
     auto commit = [&](int p, bool first) {
       if (first || f_[p] < fb_[p]) {
@@ -625,10 +625,9 @@ class PsoMpcT {
         if (e == 0 || fb_[p] < fg) {
           fg = fb_[p];
           g = p;
-          for (int d = 0; d < D; ++d) xg[d] = x_[p][d];
         }
       }
-      for (int d = 0; d < D; ++d) ring_[e % G][d] = xg[d];
+      for (int d = 0; d < D; ++d) ring_[e % G][d] = xb_[g][d];
       ++e;
     };
     [[maybe_unused]] INIT_EVAL:

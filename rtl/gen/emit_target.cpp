@@ -79,7 +79,6 @@ void emit_target(SvEmitter& e) {
       {"setup_cycles", num(static_cast<long long>(hls::setup_cycles())), false, "model set-up"},
       {"iteration_cycles", num(static_cast<long long>(hls::iteration_cycles())), false, "one PSO iteration"},
       {"solve_cycles", num(static_cast<long long>(hls::solve_cycles())), false, "request to response"},
-      {"cycle_budget", num(static_cast<long long>(hls::kCycleBudget)), false, "solve budget (cycle_model.hpp)"},
       {"gbest_delay", num(static_cast<long long>(C::gbest_delay)), false, "evaluations before a result is the gbest a move sees"},
       {"paper_cycles", num(t::kPaperCycles), false, "paper Table 3"},
       {"paper_time_ms", num(t::kPaperTimeMs), false, "paper Table 3"},

@@ -29,7 +29,7 @@ from merge_synth import core_row, fmt_int, fmt_mul, load, load_table  # noqa: E4
 
 MARK = "## Design space"
 # The solve time the design aims at (a couple of thousand cycles), drawn for reference; the
-# budget the design meets is tva_target.json's cycle_budget.
+# budget the design meets is cycle_model.hpp's kCycleBudget.
 CYCLES_AIM = 2500
 SWARM = ("particles", "iterations", "pattern")
 

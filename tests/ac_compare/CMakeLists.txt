@@ -5,9 +5,10 @@
 # tva_ac_dump is built in every tree. In the tree built against the real headers
 # (-DTVA_AC_TYPES_DIR), -DTVA_AC_COMPARE_WITH=<tva_ac_dump of a tree built with the project's
 # types> adds the comparison (label ac_types; scripts/test.sh passes the Release tree's).
-add_executable(tva_ac_dump ac_dump.cpp)
+add_executable(tva_ac_dump ac_dump.cpp ${PROJECT_SOURCE_DIR}/tb/apps/cli.cpp)
 target_link_libraries(tva_ac_dump PRIVATE tva_hls_alloc tva_tb tva_warnings)
-target_include_directories(tva_ac_dump PRIVATE ${PROJECT_SOURCE_DIR}/tb)
+# tb/apps/cli.hpp (the programs' option parser), tests/alloc's request generators
+target_include_directories(tva_ac_dump PRIVATE ${PROJECT_SOURCE_DIR}/tb ${PROJECT_SOURCE_DIR}/tests/alloc)
 if(TVA_AC_TYPES_DIR)
   # ac_int.h's division (iv_udiv) leaves its quotient array unset on paths GCC cannot rule out;
   # inlined into the random operations it warns in this file, not in the (system) header.
@@ -36,7 +37,7 @@ if(TVA_AC_TYPES_DIR AND TVA_AC_COMPARE_WITH)
     set_tests_properties(ac_compare_dump_${part}_ac_types ac_compare_dump_${part}_project_types
       PROPERTIES FIXTURES_SETUP ac_dump_${part} LABELS ac_types TIMEOUT 600)
     add_test(NAME ac_compare_${part}
-      COMMAND tva_ac_dump --compare ${_dir}/${part}_project_types.txt ${_dir}/${part}_ac_types.txt)
+      COMMAND tva_ac_dump --compare ${_dir}/${part}_project_types.txt --with ${_dir}/${part}_ac_types.txt)
     set_tests_properties(ac_compare_${part} PROPERTIES FIXTURES_REQUIRED ac_dump_${part} LABELS ac_types)
   endforeach()
 endif()

@@ -17,11 +17,13 @@
 //              every result). Integer widths stay at -16 or above: ac_types 28.4.1 reads outside
 //              its source when converting into a type with a very negative integer width
 //              (../shared/third_party/ac_types/README.md).
-// --time adds one line per part to stderr with the time per solve (responses) [us].
+// The request sets are tests/alloc's generators (alloc_test_util.hpp). --time adds the time per
+// solve of the responses part [us] to stderr. --help lists the options.
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <random>
 #include <string>
 #include <utility>
@@ -29,8 +31,8 @@
 
 #include "alloc/csim_allocator.hpp"
 #include "alloc/quality.hpp"
-#include "alloc/mpc_model.hpp"
-#include "model/tyre.hpp"
+#include "alloc_test_util.hpp"
+#include "apps/cli.hpp"
 #include "report.hpp"
 #include "scenario.hpp"
 
@@ -39,73 +41,7 @@ namespace {
 using namespace tva;
 using hls::FxConfig;
 
-[[noreturn]] void fail(const std::string& msg) {
-  std::fprintf(stderr, "tva_ac_dump: %s (--help for usage)\n", msg.c_str());
-  std::exit(2);
-}
-
-constexpr const char* kUsage =
-    "Usage: tva_ac_dump [--part responses|loops|ops|all] [--out FILE] [--time] [--json FILE]\n"
-    "                   [--verbose] | --compare A B\n"
-    "Writes what the fixed-point C++ computes (allocator responses, closed-loop torques, random\n"
-    "ac_fixed / ac_int operations) in a form two builds can be compared with line by line: one\n"
-    "built against the project's types, one against the real ac_types (-DTVA_AC_TYPES_DIR).\n"
-    "  --part P    responses (40,000 requests), loops (three closed loops), ops, or all (default)\n"
-    "  --out FILE  write there instead of stdout\n"
-    "  --time      print the C simulation's time per solve to stderr\n"
-    "  --json FILE write {types, version, responses, csim_us_per_solve} there (responses part)\n"
-    "  --verbose   ops: every result instead of one hash per type pair and operation\n"
-    "  --compare A B  compare two such files line by line: prints the count and the first\n"
-    "              difference, exits 1 if they differ\n";
-
 // ---------------------------------------------------------------- requests
-struct Rng {
-  std::mt19937_64 g;
-  explicit Rng(std::uint64_t s) : g(s) {}
-  double u(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); }
-  bool chance(double p) { return u(0.0, 1.0) < p; }
-};
-
-// Requests at the friction limit: slips around the penalty's threshold, low mu, large totals.
-std::vector<AllocRequest> friction_limit_requests(std::size_t n, std::uint64_t seed, const VehicleParams& p) {
-  const TyreParams tyre{};
-  Rng u(seed);
-  std::vector<AllocRequest> out = realistic_requests(n, seed, p);
-  for (AllocRequest& r : out) {
-    r.mu = u.u(0.15, 0.5);
-    r.tt = (u.chance(0.8) ? 1.0 : -1.0) * u.u(400.0, 1800.0);
-    for (int i = 0; i < kWheels; ++i) {
-      r.kappa[i] = (u.chance(0.85) ? 1.0 : -1.0) * slip_limit(r.fz[i], r.mu, p, tyre) * u.u(0.8, 1.25);
-    }
-  }
-  return out;
-}
-
-// Edge cases that stay valid: loads at 0 and the wire maximum, speeds at and below the model
-// minimum, friction at its extremes, slips beyond the saturation, totals beyond +-4 Te_max,
-// previous torques beyond the limits, huge yaw-moment requests, all-zero requests.
-std::vector<AllocRequest> edge_requests(std::size_t n, std::uint64_t seed, const VehicleParams& p) {
-  Rng u(seed);
-  const auto base = realistic_requests(n, seed + 1, p);
-  std::vector<AllocRequest> out;
-  for (std::size_t k = 0; k < n; ++k) {
-    AllocRequest r = base[k];
-    const double s = u.chance(0.5) ? -1.0 : 1.0;
-    switch (k % 8) {
-      case 0: for (double& f : r.fz) f = u.chance(0.5) ? 0.0 : 8000.0; break;
-      case 1: r.v = u.chance(0.5) ? 0.05 : u.u(0.5, 2.5); break;
-      case 2: r.mu = u.chance(0.5) ? 0.01 : kRequestMuMax; break;
-      case 3: for (double& x : r.kappa) x = s * u.u(0.0, 2.0 * kRequestKappaSat); break;
-      case 4: r.tt = s * (4.0 * p.te_max + u.u(0.0, 1000.0)); break;
-      case 5: for (double& t : r.t_prev) t = s * (p.te_max + u.u(0.0, 500.0)); break;
-      case 6: r.mz_ref = s * u.u(0.0, 30000.0); break;
-      default: r.tt = 0.0; r.mz_ref = 0.0; for (double& t : r.t_prev) t = 0.0; break;
-    }
-    out.push_back(r);
-  }
-  return out;
-}
-
 constexpr int kResponseCount = 40000;  // the three sets below
 
 double part_responses(std::FILE* f) {
@@ -115,8 +51,8 @@ double part_responses(std::FILE* f) {
     std::vector<AllocRequest> reqs;
   };
   const Set sets[] = {{"realistic", realistic_requests(20000, 1, p)},
-                      {"friction_limit", friction_limit_requests(10000, 2, p)},
-                      {"edge", edge_requests(10000, 3, p)}};
+                      {"friction_limit", test::friction_limit_requests(10000, 2, p)},
+                      {"edge", test::edge_requests(10000, 3)}};
   hls::PsoMpc core;
   double solve_s = 0.0;
   long solves = 0;
@@ -303,7 +239,7 @@ void part_ops(std::FILE* f, bool verbose) {
 int compare_files(const std::string& pa, const std::string& pb) {
   std::FILE* fa = std::fopen(pa.c_str(), "r");
   std::FILE* fb = std::fopen(pb.c_str(), "r");
-  if (fa == nullptr || fb == nullptr) fail("cannot read " + (fa == nullptr ? pa : pb));
+  if (fa == nullptr || fb == nullptr) throw std::runtime_error("cannot read " + (fa == nullptr ? pa : pb));
   auto line = [](std::FILE* f, std::string& s) {
     s.clear();
     int c;
@@ -329,42 +265,36 @@ int compare_files(const std::string& pa, const std::string& pb) {
   return n == 0 || differ != 0 ? 1 : 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::string part = "all", out_path;
-  bool timing = false, verbose = false;
-  std::string json_path;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) fail(a + " needs a value");
-      return argv[++k];
-    };
-    if (a == "-h" || a == "--help") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--part") {
-      part = value();
-      if (part != "responses" && part != "loops" && part != "ops" && part != "all") fail("unknown part '" + part + "'");
-    } else if (a == "--out") {
-      out_path = value();
-    } else if (a == "--time") {
-      timing = true;
-    } else if (a == "--json") {
-      json_path = value();
-    } else if (a == "--verbose") {
-      verbose = true;
-    } else if (a == "--compare") {
-      const std::string pa = value(), pb = value();
-      return compare_files(pa, pb);
-    } else {
-      fail("unknown argument '" + a + "'");
-    }
+int run(int argc, char** argv) {
+  cli::Parser ps("tva_ac_dump",
+                 "Writes what the fixed-point C++ computes (allocator responses, closed-loop torques, "
+                 "random ac_fixed / ac_int operations) in a form two builds can be compared with line "
+                 "by line: one built against the project's types, one against the real ac_types "
+                 "(-DTVA_AC_TYPES_DIR).");
+  ps.option("part", "P", "responses (40,000 requests), loops (three closed loops), ops, or all (default)");
+  ps.option("out", "FILE", "write there instead of stdout");
+  ps.option("json", "FILE", "write {types, version, responses, csim_us_per_solve} there (responses part)");
+  ps.option("compare", "A", "run nothing: compare the dump A with the dump given by --with, line by "
+            "line; prints the count and the first difference, exits 1 if they differ");
+  ps.option("with", "B", "see --compare");
+  ps.flag("time", "print the C simulation's time per solve to stderr");
+  ps.flag("verbose", "ops: every result instead of one hash per type pair and operation");
+  ps.flag("help", "this text");
+  ps.parse(argc, argv);
+  if (ps.has("help")) {
+    std::printf("%s", ps.help().c_str());
+    return 0;
   }
-  if (!json_path.empty() && part != "responses" && part != "all") fail("--json needs the responses part");
+  if (ps.has("compare") != ps.has("with")) throw cli::UsageError("--compare and --with go together");
+  if (ps.has("compare")) return compare_files(*ps.str("compare"), *ps.str("with"));
+  const std::string part = ps.str("part").value_or("all");
+  if (part != "responses" && part != "loops" && part != "ops" && part != "all")
+    throw cli::UsageError("unknown part '" + part + "'");
+  const std::string out_path = ps.str("out").value_or(""), json_path = ps.str("json").value_or("");
+  if (!json_path.empty() && part != "responses" && part != "all")
+    throw cli::UsageError("--json needs the responses part");
   std::FILE* f = out_path.empty() ? stdout : std::fopen(out_path.c_str(), "w");
-  if (f == nullptr) fail("cannot write " + out_path);
+  if (f == nullptr) throw std::runtime_error("cannot write " + out_path);
 #ifdef TVA_USE_AC_TYPES
   const std::string types = "ac_types";
   const std::string version = std::to_string(AC_VERSION) + "." + std::to_string(AC_VERSION_MINOR);
@@ -373,23 +303,23 @@ int main(int argc, char** argv) {
   const std::string version = "hls/types";
 #endif
   std::fprintf(stderr, "tva_ac_dump: %s types (%s)\n", types.c_str(), version.c_str());
-  try {
-    if (part == "responses" || part == "all") {
-      const double us = part_responses(f);
-      if (timing) std::fprintf(stderr, "tva_ac_dump: responses %.2f us per solve\n", us);
-      if (!json_path.empty()) {
-        std::FILE* j = std::fopen(json_path.c_str(), "w");
-        if (j == nullptr) fail("cannot write " + json_path);
-        std::fprintf(j, "{\"types\": \"%s\", \"version\": \"%s\", \"responses\": %d, \"csim_us_per_solve\": %.3f}\n",
-                     types.c_str(), version.c_str(), kResponseCount, us);
-        if (std::fclose(j) != 0) fail("write error on " + json_path);
-      }
+  if (part == "responses" || part == "all") {
+    const double us = part_responses(f);
+    if (ps.has("time")) std::fprintf(stderr, "tva_ac_dump: responses %.2f us per solve\n", us);
+    if (!json_path.empty()) {
+      std::FILE* j = std::fopen(json_path.c_str(), "w");
+      if (j == nullptr) throw std::runtime_error("cannot write " + json_path);
+      std::fprintf(j, "{\"types\": \"%s\", \"version\": \"%s\", \"responses\": %d, \"csim_us_per_solve\": %.3f}\n",
+                   types.c_str(), version.c_str(), kResponseCount, us);
+      if (std::fclose(j) != 0) throw std::runtime_error("write error on " + json_path);
     }
-    if (part == "loops" || part == "all") part_loops(f);
-    if (part == "ops" || part == "all") part_ops(f, verbose);
-  } catch (const std::exception& e) {
-    fail(e.what());
   }
-  if (std::ferror(f) || (f != stdout && std::fclose(f) != 0)) fail("write error on " + out_path);
+  if (part == "loops" || part == "all") part_loops(f);
+  if (part == "ops" || part == "all") part_ops(f, ps.has("verbose"));
+  if (std::ferror(f) || (f != stdout && std::fclose(f) != 0)) throw std::runtime_error("write error on " + out_path);
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return tva::cli::run_main("tva_ac_dump", argc, argv, run); }

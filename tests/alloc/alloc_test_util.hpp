@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "alloc/allocator.hpp"
+#include "alloc/mpc_model.hpp"
 #include "alloc/quality.hpp"
 #include "alloc/rng.hpp"
 
@@ -84,6 +86,50 @@ inline AllocRequest nominal_request(const VehicleParams& p) {
 inline std::vector<AllocRequest> realistic_like(std::size_t n, std::uint64_t seed,
                                                 const VehicleParams& p) {
   return realistic_requests(n, seed, p);
+}
+
+// Requests at the friction limit: measured slips around the penalty's threshold, low mu, a
+// large total, so that the dead zone acts on many of the 12 states.
+inline std::vector<AllocRequest> friction_limit_requests(std::size_t n, std::uint64_t seed,
+                                                  const VehicleParams& p) {
+  const TyreParams tyre{};
+  Uniform u(seed);
+  std::vector<AllocRequest> out = realistic_requests(n, seed, p);
+  for (AllocRequest& r : out) {
+    r.mu = u(0.15, 0.5);
+    r.tt = (u.chance(0.8) ? 1.0 : -1.0) * u(400.0, 1800.0);
+    for (int i = 0; i < kWheels; ++i) {
+      const double lim = slip_limit(r.fz[i], r.mu, p, tyre);
+      r.kappa[i] = (u.chance(0.85) ? 1.0 : -1.0) * lim * u(0.8, 1.25);
+    }
+  }
+  return out;
+}
+
+// Edge cases that stay valid: loads at 0 and the maximum, speeds at and below the model minimum,
+// friction at its extremes, slips at +-the validated maximum, totals beyond +-4 Te_max, previous
+// torques at and beyond the limits, huge yaw-moment requests.
+inline std::vector<AllocRequest> edge_requests(std::size_t n, std::uint64_t seed) {
+  const VehicleParams p{};
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const auto base = realistic_requests(n, seed + 1, p);
+  std::vector<AllocRequest> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    AllocRequest r = base[k];
+    switch (k % 8) {
+      case 0: for (double& f : r.fz) f = U(g) < 0.5 ? 0.0 : kRequestMaxLoadFactor * p.heaviest_static_load(); break;
+      case 1: r.v = U(g) < 0.5 ? 0.05 : 0.5 + 2.0 * U(g); break;
+      case 2: r.mu = U(g) < 0.5 ? 0.01 : 2.0; break;
+      case 3: for (double& s : r.kappa) s = (U(g) < 0.5 ? -1.0 : 1.0) * 2.0 * kRequestKappaSat * U(g); break;
+      case 4: r.tt = (U(g) < 0.5 ? -1.0 : 1.0) * (4.0 * p.te_max + 1000.0 * U(g)); break;
+      case 5: for (double& t : r.t_prev) t = (U(g) < 0.5 ? -1.0 : 1.0) * (p.te_max + 500.0 * U(g)); break;
+      case 6: r.mz_ref = (U(g) < 0.5 ? -1.0 : 1.0) * 30000.0 * U(g); break;
+      default: r.tt = 0.0; r.mz_ref = 0.0; for (double& t : r.t_prev) t = 0.0; break;
+    }
+    out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace tva::test

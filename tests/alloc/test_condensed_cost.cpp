@@ -29,24 +29,6 @@ Coords random_coords(Uniform& u, const MpcModel& m, bool repaired) {
   return CondensedCost::coords_of(p);
 }
 
-// Requests at the friction limit: measured slips around the penalty's threshold, low mu, a
-// large total, so that the dead zone acts on many of the 12 states.
-std::vector<AllocRequest> friction_limit_requests(std::size_t n, std::uint64_t seed,
-                                                  const VehicleParams& p) {
-  const TyreParams tyre{};
-  Uniform u(seed);
-  std::vector<AllocRequest> out = realistic_requests(n, seed, p);
-  for (AllocRequest& r : out) {
-    r.mu = u(0.15, 0.5);
-    r.tt = (u.chance(0.8) ? 1.0 : -1.0) * u(400.0, 1800.0);
-    for (int i = 0; i < kWheels; ++i) {
-      const double lim = slip_limit(r.fz[i], r.mu, p, tyre);
-      r.kappa[i] = (u.chance(0.85) ? 1.0 : -1.0) * lim * u(0.8, 1.25);
-    }
-  }
-  return out;
-}
-
 void expect_condensed_equals_model(const std::vector<AllocRequest>& reqs, std::uint64_t seed,
                                    int* slip_active) {
   const VehicleParams p{};
@@ -81,7 +63,7 @@ TEST(CondensedCost, EqualsTheModelCostOnRealisticRequests) {
 TEST(CondensedCost, EqualsTheModelCostWhereTheSlipPenaltyActs) {
   const VehicleParams p{};
   int active = 0;
-  expect_condensed_equals_model(friction_limit_requests(400, 12, p), 2, &active);
+  expect_condensed_equals_model(test::friction_limit_requests(400, 12, p), 2, &active);
   EXPECT_GT(active, 400 * 8 / 4) << "the dead zone must act on a good share of these points";
 }
 

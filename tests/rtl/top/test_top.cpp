@@ -14,6 +14,7 @@
 #include "alloc/quality.hpp"
 #include "closed_loop.hpp"
 #include "report.hpp"
+#include "alloc_test_util.hpp"
 #include "rtl/rtl_allocator.hpp"
 #include "scenario.hpp"
 
@@ -82,32 +83,6 @@ std::vector<AllocRequest> closed_loop_requests(const char* scenario) {
   return run_one(scenario_by_name(scenario), "mpc_csim", PsoConfig{}, ControlParams{}, true).requests;
 }
 
-// Edge cases that stay valid: loads at 0 and the maximum, speeds at and below the model minimum,
-// friction at its extremes, slips at +-the validated maximum, totals beyond +-4 Te_max, previous
-// torques at and beyond the limits, huge yaw-moment requests.
-std::vector<AllocRequest> edge_requests(std::size_t n, std::uint64_t seed) {
-  const VehicleParams p{};
-  std::mt19937_64 g(seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  const auto base = realistic_requests(n, seed + 1, p);
-  std::vector<AllocRequest> out;
-  for (std::size_t k = 0; k < n; ++k) {
-    AllocRequest r = base[k];
-    switch (k % 8) {
-      case 0: for (double& f : r.fz) f = U(g) < 0.5 ? 0.0 : C::fz_max; break;
-      case 1: r.v = U(g) < 0.5 ? 0.05 : 0.5 + 2.0 * U(g); break;
-      case 2: r.mu = U(g) < 0.5 ? 0.01 : 2.0; break;
-      case 3: for (double& s : r.kappa) s = (U(g) < 0.5 ? -1.0 : 1.0) * 2.0 * kRequestKappaSat * U(g); break;
-      case 4: r.tt = (U(g) < 0.5 ? -1.0 : 1.0) * (4.0 * p.te_max + 1000.0 * U(g)); break;
-      case 5: for (double& t : r.t_prev) t = (U(g) < 0.5 ? -1.0 : 1.0) * (p.te_max + 500.0 * U(g)); break;
-      case 6: r.mz_ref = (U(g) < 0.5 ? -1.0 : 1.0) * 30000.0 * U(g); break;
-      default: r.tt = 0.0; r.mz_ref = 0.0; for (double& t : r.t_prev) t = 0.0; break;
-    }
-    out.push_back(r);
-  }
-  return out;
-}
-
 // 4,000 solves; the suite's budget on two cores sets the count (about 35 s at 4e5 cycles/s).
 TEST(RtlTop, EqualsCsimOnFourThousandRequests) {
   const VehicleParams p{};
@@ -118,7 +93,7 @@ TEST(RtlTop, EqualsCsimOnFourThousandRequests) {
   }
   run_sequence("realistic", realistic_requests(600, 4242, p), n, 300);
   if (HasFatalFailure()) return;
-  run_sequence("edge", edge_requests(400, 77), n, 200);
+  run_sequence("edge", test::edge_requests(400, 77), n, 200);
   if (HasFatalFailure()) return;
   std::printf("[rtl_top] %zu solves equal bit for bit, %zu iterations' global bests equal, %d cycles each\n",
               n.solves, n.iterations, hls::solve_cycles());
