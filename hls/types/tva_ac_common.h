@@ -1,13 +1,16 @@
 // tva_ac_common.h - shared core of the project's clean-room ac_int / ac_fixed (hlslibs ac_types
-// subset): mode enums, the 128-bit bit-pattern helpers, the one quantisation/overflow routine
-// every conversion goes through, exact double decomposition and exact mixed-scale comparison.
+// subset): mode enums, storage, the bit-pattern helpers, the quantisation/overflow routine every
+// conversion goes through (general, and its native 64-bit form), exact double decomposition and
+// exact mixed-scale comparison.
 //
 // Do not include this file directly: include "types/fixed.hpp", which selects either this
 // implementation or the real ac_types headers (TVA_USE_AC_TYPES).
 //
-// Representation used throughout: a value of a W-bit type is held as its bit pattern in an
-// unsigned 128-bit integer, canonical form = bits above W equal to the sign bit (signed types) or
-// zero (unsigned types). For ac_fixed<W,I,...> the value is pattern * 2^-(W-I).
+// Representation used throughout: a value of a W-bit type is its bit pattern in canonical form,
+// bits above W equal to the sign bit (signed types) or zero (unsigned types); for ac_fixed<W,I,...>
+// the value is pattern * 2^-(W-I). The general routines work on the pattern as an unsigned
+// 128-bit integer. A type whose pattern fits a signed 64-bit integer stores it in one (store_t),
+// and its operations take native 64-bit paths where the exact result fits.
 #ifndef TVA_AC_COMMON_H
 #define TVA_AC_COMMON_H
 
@@ -92,6 +95,30 @@ constexpr u128 canon(u128 v, int W, bool S) {
   return v;
 }
 constexpr bool pattern_neg(u128 canon_v, bool S) { return S && top_bit(canon_v); }
+
+// ---- storage ---------------------------------------------------------------------------------
+// A type whose canonical pattern fits a signed 64-bit integer (W <= 63, or W = 64 signed) stores
+// it in one: the value is then the integer itself, and converting it to u128 sign-extends, which
+// is the canonical 128-bit form. Wider types store the u128 pattern.
+template <int W, bool S>
+inline constexpr bool kNative = W < 64 || (W == 64 && S);
+template <int W, bool S>
+using store_t = std::conditional_t<kNative<W, S>, std::int64_t, u128>;
+
+// canon() straight into the storage of a (W, S) type.
+template <int W, bool S>
+constexpr store_t<W, S> canon_store(u128 v) {
+  if constexpr (kNative<W, S>) {
+    const auto lo = static_cast<std::uint64_t>(v);
+    if constexpr (S) {
+      return static_cast<std::int64_t>(lo << (64 - W)) >> (64 - W);
+    } else {
+      return static_cast<std::int64_t>(lo & ((std::uint64_t{1} << W) - 1));
+    }
+  } else {
+    return canon(v, W, S);
+  }
+}
 constexpr u128 max_pattern(int W, bool S) { return low_ones(S ? W - 1 : W); }
 constexpr u128 min_pattern(int W, bool S) { return S ? ~low_ones(W - 1) : u128(0); }
 
@@ -302,36 +329,36 @@ constexpr u128 convert(wide v, long long lshift, bool sat_gate, bool sym_src) {
 
 // convert() for a source of at most 62 bits whose value, rescaled by 2^L (L >= -61), fits 62
 // bits, into a target of at most 62 bits: the same rules on a native 64-bit integer (the
-// fixed-point C simulation's common case). `src` is the canonical source pattern.
+// fixed-point C simulation's common case). `x` is the source's value in its LSB units (its
+// native storage); the result is the target's storage.
 template <int W, bool S, ac_q_mode Q, ac_o_mode O, long long L, bool S2>
-constexpr u128 convert64(u128 src, bool sat_gate) {
+constexpr std::int64_t convert64(std::int64_t x, bool sat_gate) {
   static_assert(W <= 62 && L >= -61, "convert64: the native path needs room in 64 bits");
-  const long long x = S2 ? static_cast<long long>(static_cast<i128>(src)) : static_cast<long long>(src);
-  long long r;
+  std::int64_t r;
   if constexpr (L >= 0) {
-    r = static_cast<long long>(static_cast<unsigned long long>(x) << L);  // exact: fits 62 bits
+    r = static_cast<std::int64_t>(static_cast<std::uint64_t>(x) << L);  // exact: fits 62 bits
   } else {
     constexpr int k = static_cast<int>(-L);
     const bool qb = ((x >> (k - 1)) & 1) != 0;
-    const bool rb = (x & ((1LL << (k - 1)) - 1)) != 0;
+    const bool rb = (x & ((std::int64_t{1} << (k - 1)) - 1)) != 0;
     const bool sn = x < 0;
     r = x >> k;  // floor
     const bool lsb = (r & 1) != 0;
     const bool up = round_up<Q>(qb, rb, sn, lsb);
     r += up ? 1 : 0;
   }
-  const u128 wrapped = canon(static_cast<u128>(static_cast<i128>(r)), W, S);
+  const std::int64_t wrapped = canon_store<W, S>(static_cast<u128>(static_cast<std::uint64_t>(r)));
   if constexpr (O == AC_WRAP) {
     return wrapped;
   } else {
     if (!sat_gate || r == 0) return wrapped;
-    constexpr long long kMax = S ? (1LL << (W - 1)) - 1 : (1LL << W) - 1;
-    constexpr long long kMin = S ? -(1LL << (W - 1)) : 0;
+    constexpr std::int64_t kMax = S ? (std::int64_t{1} << (W - 1)) - 1 : (std::int64_t{1} << W) - 1;
+    constexpr std::int64_t kMin = S ? -(std::int64_t{1} << (W - 1)) : 0;
     bool ovf = r > kMax || r < kMin;
     if constexpr (O == AC_SAT_SYM && S) {
       if (!ovf && S2 && r == kMin) ovf = true;
     }
-    return ovf ? saturated<W, S, O>(r > 0) : wrapped;
+    return ovf ? static_cast<std::int64_t>(saturated<W, S, O>(r > 0)) : wrapped;
   }
 }
 
@@ -422,13 +449,34 @@ struct access {
   static constexpr u128 bits(const T& x) {
     return x.v_;
   }
+  // The stored pattern of a native (64-bit) type, as the integer value it is.
+  template <class T>
+  static constexpr std::int64_t value64(const T& x) {
+    static_assert(kNative<T::width, T::sign>);
+    return x.v_;
+  }
   template <class T>
   static constexpr T make(u128 v) {
     T r;
-    r.v_ = canon(v, T::width, T::sign);
+    r.v_ = canon_store<T::width, T::sign>(v);
     return r;
   }
 };
+
+// Exact comparison of x * 2^-fx with y * 2^-fy for native types (W, S) and (W2, S2), -1, 0 or 1,
+// in 64-bit arithmetic when the operand with fewer fractional bits, aligned, still fits 63 bits.
+template <int W, bool S, int F, int W2, bool S2, int F2>
+inline constexpr bool kNativeCmp =
+    kNative<W, S> && kNative<W2, S2> && (F >= F2 ? W2 + (F - F2) <= 63 : W + (F2 - F) <= 63);
+template <int F, int F2>
+constexpr int cmp_native(std::int64_t x, std::int64_t y) {
+  if constexpr (F >= F2) {
+    y = static_cast<std::int64_t>(static_cast<std::uint64_t>(y) << (F - F2));
+  } else {
+    x = static_cast<std::int64_t>(static_cast<std::uint64_t>(x) << (F2 - F));
+  }
+  return (x > y) - (x < y);
+}
 
 // Decimal text of a canonical pattern (for operator<<); returns a pointer into buf (>= 41 chars).
 constexpr const char* to_dec(u128 v, bool S, char* buf, int size) {

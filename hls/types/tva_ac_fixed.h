@@ -25,17 +25,17 @@ class ac_fixed {
 
   using u128 = tva_ac::u128;
   static constexpr int kF = W - I;
-  u128 v_ = 0;  // canonical pattern; value = v_ * 2^-kF
+  tva_ac::store_t<W, S> v_ = 0;  // canonical pattern; value = v_ * 2^-kF
 
   template <int, int, bool, ac_q_mode, ac_o_mode>
   friend class ac_fixed;
   friend struct tva_ac::access;
 
-  constexpr void set_bits(u128 v) { v_ = tva_ac::canon(v, W, S); }
+  constexpr void set_bits(u128 v) { v_ = tva_ac::canon_store<W, S>(v); }
   constexpr bool is_neg() const { return tva_ac::pattern_neg(v_, S); }
   constexpr void shift_left_by(long long n) {
     if (n < 0)
-      v_ = tva_ac::shr(v_, is_neg(), -n);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::shr(v_, is_neg(), -n));
     else
       set_bits(tva_ac::shl(v_, n));
   }
@@ -43,11 +43,11 @@ class ac_fixed {
     if (n < 0)
       set_bits(tva_ac::shl(v_, -n));
     else
-      v_ = tva_ac::shr(v_, is_neg(), n);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::shr(v_, is_neg(), n));
   }
   // Pattern of a fixed source (W2, I2, S2, *, O2) converted into this type with Q and O.
   template <int W2, int I2, bool S2, ac_o_mode O2>
-  static constexpr u128 convert_from(u128 src) {
+  static constexpr tva_ac::store_t<W, S> convert_from(tva_ac::store_t<W2, S2> src) {
     constexpr long long kL = static_cast<long long>(kF) - (W2 - I2);
     if constexpr (W <= 62 && W2 <= 62 && kL >= -61 && W2 + (kL > 0 ? kL : 0) <= 62) {
       // Both sides fit a 64-bit integer with room: the same rules in native arithmetic.
@@ -125,22 +125,22 @@ class ac_fixed {
   template <int W2, int I2, bool S2, ac_q_mode Q2, ac_o_mode O2>
   constexpr ac_fixed(const ac_fixed<W2, I2, S2, Q2, O2>& op) : v_(convert_from<W2, I2, S2, O2>(op.v_)) {}
   template <int W2, bool S2>
-  constexpr ac_fixed(const ac_int<W2, S2>& op) : v_(convert_from<W2, W2, S2, AC_WRAP>(tva_ac::access::bits(op))) {}
+  constexpr ac_fixed(const ac_int<W2, S2>& op) : v_(convert_from<W2, W2, S2, AC_WRAP>(op.v_)) {}
   template <tva_ac::c_integer T>
   constexpr ac_fixed(T x)
       : v_(convert_from<tva_ac::c_int_traits<T>::W, tva_ac::c_int_traits<T>::W, tva_ac::c_int_traits<T>::S, AC_WRAP>(
-            tva_ac::c_pattern(x))) {}
+            tva_ac::canon_store<tva_ac::c_int_traits<T>::W, tva_ac::c_int_traits<T>::S>(tva_ac::c_pattern(x)))) {}
   // Quantises the double's exact value (no intermediate rounding) with Q, then applies O.
   // NaN gives 0; an infinity overflows in its direction.
-  constexpr ac_fixed(double d) : v_(tva_ac::from_double<W, kF, S, Q, O>(d)) {}
+  constexpr ac_fixed(double d) : v_(tva_ac::canon_store<W, S>(tva_ac::from_double<W, kF, S, Q, O>(d))) {}
 
   template <ac_special_val V>
   constexpr ac_fixed& set_val() {
     if constexpr (V == AC_VAL_MIN) {
-      v_ = tva_ac::min_pattern(W, S);
-      if constexpr (S && O == AC_SAT_SYM) v_ = (W == 1) ? u128(0) : (v_ | 1);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::min_pattern(W, S));
+      if constexpr (S && O == AC_SAT_SYM) set_bits((W == 1) ? u128(0) : (tva_ac::min_pattern(W, S) | 1));
     } else if constexpr (V == AC_VAL_MAX) {
-      v_ = tva_ac::max_pattern(W, S);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::max_pattern(W, S));
     } else if constexpr (V == AC_VAL_QUANTUM) {
       set_bits(1);
     } else {
@@ -372,6 +372,10 @@ constexpr typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::div operator/(con
       const ac_fixed<W, I, S, Q, O>& a, const ac_fixed<W2, I2, S2, Q2, O2>& b) {                                \
     using R = typename ac_fixed<W, I, S>::template rt<W2, I2, S2>::KIND;                                        \
     constexpr int F = W - I, F2 = W2 - I2, FR = F > F2 ? F : F2;                                                \
+    if constexpr (tva_ac::kNative<R::width, R::sign> && FR - F < 64 && FR - F2 < 64) {                         \
+      return tva_ac::access::make<R>((static_cast<std::uint64_t>(tva_ac::access::bits(a)) << (FR - F)) OP        \
+                                     (static_cast<std::uint64_t>(tva_ac::access::bits(b)) << (FR - F2)));        \
+    }                                                                                                           \
     return tva_ac::access::make<R>(tva_ac::shl(tva_ac::access::bits(a), FR - F) OP                              \
                                    tva_ac::shl(tva_ac::access::bits(b), FR - F2));                              \
   }
@@ -385,6 +389,9 @@ TVA_AC_FIXED_ALIGNED_OP(^, logic)
 // ---- comparisons: exact for any scales, widths and signedness ----
 template <int W, int I, bool S, ac_q_mode Q, ac_o_mode O, int W2, int I2, bool S2, ac_q_mode Q2, ac_o_mode O2>
 constexpr int tva_ac_cmp(const ac_fixed<W, I, S, Q, O>& a, const ac_fixed<W2, I2, S2, Q2, O2>& b) {
+  if constexpr (tva_ac::kNativeCmp<W, S, W - I, W2, S2, W2 - I2>) {
+    return tva_ac::cmp_native<W - I, W2 - I2>(tva_ac::access::value64(a), tva_ac::access::value64(b));
+  }
   return tva_ac::cmp_scaled(tva_ac::fixed_wide(a), W - I, tva_ac::fixed_wide(b), W2 - I2);
 }
 #define TVA_AC_FIXED_REL_OP(OP)                                                                                 \

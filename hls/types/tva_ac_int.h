@@ -21,7 +21,7 @@ class ac_int {
   static_assert(W <= tva_ac::kMaxWidth, "ac_int: width above 128 bits is not supported by this implementation");
 
   using u128 = tva_ac::u128;
-  u128 v_ = 0;  // canonical pattern (see tva_ac_common.h)
+  tva_ac::store_t<W, S> v_ = 0;  // canonical pattern (see tva_ac_common.h)
 
   template <int, bool>
   friend class ac_int;
@@ -29,10 +29,10 @@ class ac_int {
   friend class ac_fixed;
   friend struct tva_ac::access;
 
-  constexpr void set_bits(u128 v) { v_ = tva_ac::canon(v, W, S); }
+  constexpr void set_bits(u128 v) { v_ = tva_ac::canon_store<W, S>(v); }
   constexpr void shift_left_by(long long n) {
     if (n < 0)
-      v_ = tva_ac::shr(v_, is_neg(), -n);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::shr(v_, is_neg(), -n));
     else
       set_bits(tva_ac::shl(v_, n));
   }
@@ -40,7 +40,7 @@ class ac_int {
     if (n < 0)
       set_bits(tva_ac::shl(v_, -n));
     else
-      v_ = tva_ac::shr(v_, is_neg(), n);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::shr(v_, is_neg(), n));
   }
   constexpr bool is_neg() const { return tva_ac::pattern_neg(v_, S); }
   // Shift amount held in this ac_int, clamped like a C integer amount.
@@ -104,11 +104,11 @@ class ac_int {
   constexpr ac_int(const ac_int&) = default;
   constexpr ac_int& operator=(const ac_int&) = default;
   template <int W2, bool S2>
-  constexpr ac_int(const ac_int<W2, S2>& op) : v_(tva_ac::canon(op.v_, W, S)) {}
+  constexpr ac_int(const ac_int<W2, S2>& op) : v_(tva_ac::canon_store<W, S>(op.v_)) {}
   template <tva_ac::c_integer T>
-  constexpr ac_int(T x) : v_(tva_ac::canon(tva_ac::c_pattern(x), W, S)) {}
+  constexpr ac_int(T x) : v_(tva_ac::canon_store<W, S>(tva_ac::c_pattern(x))) {}
   // floor of the double's exact value, then modulo 2^W (NaN and infinities give 0).
-  constexpr ac_int(double d) : v_(tva_ac::from_double<W, 0, S, AC_TRN, AC_WRAP>(d)) {}
+  constexpr ac_int(double d) : v_(tva_ac::canon_store<W, S>(tva_ac::from_double<W, 0, S, AC_TRN, AC_WRAP>(d))) {}
 
   // ac_types converts ac_int of up to 64 bits implicitly to long long / unsigned long long, which
   // is what makes array indexing and plain-int expressions work; so does this implementation.
@@ -126,9 +126,9 @@ class ac_int {
   template <ac_special_val V>
   constexpr ac_int& set_val() {
     if constexpr (V == AC_VAL_MIN)
-      v_ = tva_ac::min_pattern(W, S);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::min_pattern(W, S));
     else if constexpr (V == AC_VAL_MAX)
-      v_ = tva_ac::max_pattern(W, S);
+      v_ = tva_ac::canon_store<W, S>(tva_ac::max_pattern(W, S));
     else if constexpr (V == AC_VAL_QUANTUM)
       set_bits(1);
     else
@@ -370,7 +370,7 @@ class ac_int {
 template <int W, bool S, int W2, bool S2>
 constexpr typename ac_int<W, S>::template rt<W2, S2>::mult operator*(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
   using R = typename ac_int<W, S>::template rt<W2, S2>::mult;
-  return tva_ac::access::make<R>(tva_ac::access::bits(a) * tva_ac::access::bits(b));
+  return tva_ac::access::make<R>(tva_ac::mul_bits<R::width>(tva_ac::access::bits(a), tva_ac::access::bits(b)));
 }
 // Division truncated toward zero (C's rule), result rt<W2,S2>::div.
 template <int W, bool S, int W2, bool S2>
@@ -381,32 +381,55 @@ constexpr typename ac_int<W, S>::template rt<W2, S2>::div operator/(const ac_int
 template <int W, bool S, int W2, bool S2>
 constexpr typename ac_int<W, S>::template rt<W2, S2>::plus operator+(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
   using R = typename ac_int<W, S>::template rt<W2, S2>::plus;
+  if constexpr (tva_ac::kNative<R::width, R::sign>) {
+    return tva_ac::access::make<R>(static_cast<std::uint64_t>(tva_ac::access::bits(a)) +
+                                   static_cast<std::uint64_t>(tva_ac::access::bits(b)));
+  }
   return tva_ac::access::make<R>(tva_ac::access::bits(a) + tva_ac::access::bits(b));
 }
 template <int W, bool S, int W2, bool S2>
 constexpr typename ac_int<W, S>::template rt<W2, S2>::minus operator-(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
   using R = typename ac_int<W, S>::template rt<W2, S2>::minus;
+  if constexpr (tva_ac::kNative<R::width, R::sign>) {
+    return tva_ac::access::make<R>(static_cast<std::uint64_t>(tva_ac::access::bits(a)) -
+                                   static_cast<std::uint64_t>(tva_ac::access::bits(b)));
+  }
   return tva_ac::access::make<R>(tva_ac::access::bits(a) - tva_ac::access::bits(b));
 }
 template <int W, bool S, int W2, bool S2>
 constexpr typename ac_int<W, S>::template rt<W2, S2>::logic operator&(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
   using R = typename ac_int<W, S>::template rt<W2, S2>::logic;
+  if constexpr (tva_ac::kNative<R::width, R::sign>) {
+    return tva_ac::access::make<R>(static_cast<std::uint64_t>(tva_ac::access::bits(a)) &
+                                   static_cast<std::uint64_t>(tva_ac::access::bits(b)));
+  }
   return tva_ac::access::make<R>(tva_ac::access::bits(a) & tva_ac::access::bits(b));
 }
 template <int W, bool S, int W2, bool S2>
 constexpr typename ac_int<W, S>::template rt<W2, S2>::logic operator|(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
   using R = typename ac_int<W, S>::template rt<W2, S2>::logic;
+  if constexpr (tva_ac::kNative<R::width, R::sign>) {
+    return tva_ac::access::make<R>(static_cast<std::uint64_t>(tva_ac::access::bits(a)) |
+                                   static_cast<std::uint64_t>(tva_ac::access::bits(b)));
+  }
   return tva_ac::access::make<R>(tva_ac::access::bits(a) | tva_ac::access::bits(b));
 }
 template <int W, bool S, int W2, bool S2>
 constexpr typename ac_int<W, S>::template rt<W2, S2>::logic operator^(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
   using R = typename ac_int<W, S>::template rt<W2, S2>::logic;
+  if constexpr (tva_ac::kNative<R::width, R::sign>) {
+    return tva_ac::access::make<R>(static_cast<std::uint64_t>(tva_ac::access::bits(a)) ^
+                                   static_cast<std::uint64_t>(tva_ac::access::bits(b)));
+  }
   return tva_ac::access::make<R>(tva_ac::access::bits(a) ^ tva_ac::access::bits(b));
 }
 
 // ---- comparisons: exact for any widths and signedness ----
 template <int W, bool S, int W2, bool S2>
 constexpr int tva_ac_cmp(const ac_int<W, S>& a, const ac_int<W2, S2>& b) {
+  if constexpr (tva_ac::kNative<W, S> && tva_ac::kNative<W2, S2>) {
+    return tva_ac::cmp_native<0, 0>(tva_ac::access::value64(a), tva_ac::access::value64(b));
+  }
   return tva_ac::cmp(tva_ac::make_wide(tva_ac::access::bits(a), S), tva_ac::make_wide(tva_ac::access::bits(b), S2));
 }
 template <int W, bool S, int W2, bool S2>
