@@ -17,13 +17,19 @@
 # TVA_QUARTUS_PROJECT=<dir> adds a compiled Quartus project's figures. TVA_AC_TYPES_DIR=<ac_types
 # include folder> also builds the fixed-point C++ against the real ac_types (build/ac_types) and
 # adds report.json "ac_types": both implementations' results compared, and their C-simulation
-# speed side by side.
-#   scripts/run.sh [--help] [--full] [extra arguments passed to tva_report]
+# speed side by side. A complete default or --full run rewrites README.md's results block from
+# the report (scripts/readme_results.py); a run that leaves a part out does not touch it.
+# --quick: a first look in about 2 minutes after the build: every scenario with none, sca,
+# mpc_golden and mpc_csim, the RTL top in the loop, a 600-request sample of the PSO's gap, the
+# report and its plots; no exact optimum, serial link, benchmarks, synthesis or campaigns.
+#   scripts/run.sh [--help] [--full | --quick] [extra arguments passed to tva_report]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-case "${1:-}" in -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 PROFILE=default
+QUICK=0
 if [ "${1:-}" = --full ]; then PROFILE=full; shift; fi
+if [ "${1:-}" = --quick ]; then QUICK=1; shift; fi
 [ "${TVA_FULL:-0}" = 0 ] || PROFILE=full
 source "$ROOT/scripts/common.sh"
 
@@ -33,6 +39,13 @@ tva_build "$ROOT/build"
 OUT="$ROOT/build/report"
 GEN="$ROOT/build/rtl/generated"
 mkdir -p "$OUT"
+if [ "$QUICK" = 1 ]; then
+  "$ROOT/build/tb/tva_report" --out "$OUT" --no-exact --no-link --quality-instances 600 "$@"
+  /usr/bin/python3 "$ROOT/scripts/plot_report.py" --report "$OUT"
+  /usr/bin/python3 "$ROOT/scripts/plot_compare.py" --report "$OUT"
+  echo "report (quick: README.md's results block left as it is): $OUT/report.md"
+  exit 0
+fi
 "$ROOT/build/tb/tva_report" --out "$OUT" "$@"
 # Solve time of every allocator on the requests of the mu = 0.3 closed loop (printed, and kept
 # as JSON beside the report; timings are never asserted anywhere).
@@ -119,5 +132,12 @@ if [ -n "${TVA_AC_TYPES_DIR:-}" ]; then
     || echo "run.sh: the two ac type implementations DIFFER (build/ac_types, ctest -R ac_compare)" >&2
   /usr/bin/python3 "$ROOT/scripts/merge_ac_types.py" --report "$OUT" \
     --dumps "$ROOT/build/ac_types/tests/ac_compare" || true
+fi
+# README.md's results block, from a complete run only (a partial one would drop its rows).
+if [ "${TVA_SYNTH:-1}${TVA_LINK_FAULTS:-1}${TVA_SWEEP:-1}${TVA_TABLE2:-1}${TVA_ROBUSTNESS:-1}" = 11111 ] && [ $# = 0 ]; then
+  /usr/bin/python3 "$ROOT/scripts/readme_results.py" --report "$OUT" --target "$GEN/tva_target.json" \
+    --readme "$ROOT/README.md" --write
+else
+  echo "run.sh: a part was left out or tva_report was given arguments: README.md's results block left as it is" >&2
 fi
 echo "report: $OUT/report.md"

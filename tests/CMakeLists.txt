@@ -45,7 +45,7 @@ endif()
 # The checks of the vendor scripts, the synthesis table and the plots (Tcl and Python, no project
 # C++ to sanitize) run in the Release configuration only.
 if(NOT TVA_SANITIZE)
-  foreach(_part quartus hls_directives synth scripts campaign)
+  foreach(_part quartus hls_directives synth scripts campaign docs)
     add_subdirectory(${_part})
   endforeach()
 endif()

@@ -1,0 +1,260 @@
+#!/usr/bin/env python3
+"""README.md's results block, generated from a report (report.json of scripts/run.sh).
+
+The block lies between the lines
+
+    <!-- results:begin ... -->
+    <!-- results:end -->
+
+of README.md and holds the headline figures (cycles, solve time, resources, loop latency, the
+PSO's and the fixed point's gaps) and the closed-loop tables of every scenario. It is written by
+`scripts/run.sh` (`--write`) and nothing else; the prose of the README points to it.
+
+`--check` compares the committed block with the block a fresh report gives, row by row, on
+every row the fresh report can fill: a partial report (the suite's entry `readme_results` runs
+the closed loops without the exact optimum, the RTL and the link, and the Yosys synthesis)
+checks the deterministic figures it has (cycles, resources, the closed-loop indices and
+states); rows it cannot fill are left alone. Exit status 1 lists every differing row.
+
+Usage:
+  readme_results.py --report DIR [--target tva_target.json] [--readme README.md] --write
+  readme_results.py --report DIR [--target tva_target.json] [--readme README.md] --check
+  readme_results.py --report DIR [--target ...] --print
+"""
+import argparse
+import json
+import math
+import os
+import re
+import sys
+
+BEGIN = "<!-- results:begin (scripts/readme_results.py writes this block from build/report/report.json) -->"
+END = "<!-- results:end -->"
+PAPER_SCENARIOS = ("dlc_mu0.3_60kmh", "dlc_mu0.8_80kmh")
+ALLOCATORS = ("none", "sca", "mpc_golden", "mpc_exact", "mpc_csim")
+TWINS = ("mpc_rtl_core", "mpc_rtl")  # shown on mpc_csim's row when every figure is equal
+
+
+def g4(x):
+    """Four significant digits, exponent written as e5 / e-3."""
+    s = f"{x:.4g}"
+    return re.sub(r"e([+-])0*(\d)", lambda m: "e" + ("-" if m.group(1) == "-" else "") + m.group(2), s)
+
+
+def g3(x):
+    return re.sub(r"e([+-])0*(\d)", lambda m: "e" + ("-" if m.group(1) == "-" else "") + m.group(2), f"{x:.3g}")
+
+
+def n0(x):
+    return f"{int(round(x)):,}"
+
+
+def pct(x):
+    """Two significant digits in fixed notation: 0.022 %, 0.000043 %."""
+    if x == 0:
+        return "0 %"
+    return f"{x:.{max(0, 1 - math.floor(math.log10(abs(x))))}f} %"
+
+
+def completed(a):
+    if a.get("completed"):
+        return "yes"
+    m = re.search(r"lane of section (\d+)", a.get("verdict", ""))
+    return f"no (lane {m.group(1)})" if m else f"no ({a.get('verdict', 'not completed')})"
+
+
+def scenario_row_cells(a, critical):
+    cells = [completed(a), "yes" if a.get("yaw_stable") else "no",
+             g4(a["J1e"]), g4(a["J2e"]), g4(a["J3e"]),
+             f"{a['max_abs_beta_deg']:.2f} deg", g3(a["max_abs_kappa"])]
+    if critical:
+        cells += [f"{a['spin_time_max_s']:.2f}", str(a["slip_penalty_active_steps"]),
+                  str(a["demand_beyond_road_steps"])]
+    return cells
+
+
+def scenario_label(name, s):
+    return f"`{name}` (mu {s['mu']:g}, {s['speed_kmh']:g} km/h, {s['grade'] * 100:g} %" + \
+        (f", pedal {s['pedal_torque_nm']:,.0f} Nm)" if s.get("pedal_torque_nm") else ")")
+
+
+def scenario_table(rep, names, critical):
+    """[(key, markdown row)]: the header, then a row per scenario and allocator."""
+    head = ["scenario", "allocator", "completed", "yaw stable", "J1e", "J2e", "J3e",
+            "max abs beta", "max abs kappa"]
+    if critical:
+        head += ["wheel spin [s]", "slip penalty steps", "demand beyond the road [steps]"]
+    rows = [(None, "| " + " | ".join(head) + " |"), (None, "|" + "---|" * len(head))]
+    for name in names:
+        s = rep["scenarios"][name]
+        al = s["allocators"]
+        first = True
+        for k in ALLOCATORS:
+            if k not in al:
+                continue
+            cells = scenario_row_cells(al[k], critical)
+            label = k
+            if k == "mpc_csim":
+                twins = [t for t in TWINS if t in al and scenario_row_cells(al[t], critical) == cells]
+                label = " = ".join([k] + twins)
+            rows.append(((name, k), "| " + " | ".join([scenario_label(name, s) if first else "", label] + cells) + " |"))
+            first = False
+    return rows
+
+
+def figures(rep, target):
+    """[(key, markdown row)] of the headline figures the report (and target) hold."""
+    rows = [(None, "| figure | value |"), (None, "|---|---|")]
+    clock_mhz = target.get("clock_hz", 50e6) / 1e6 if target else 50.0
+    model = (target or {}).get("solve_cycles") or rep.get("rtl", {}).get("cycles_per_solve_model")
+    if model:
+        paper = ""
+        if target and target.get("paper_cycles"):
+            paper = f" (the paper: {n0(target['paper_cycles'])} cycles, {target['paper_time_ms']:.2f} ms)"
+        rows.append(("cycles per solve (cycle model)",
+                     f"| cycles per solve (cycle model) | {n0(model)}: {model / clock_mhz:.2f} us at "
+                     f"{clock_mhz:g} MHz{paper} |"))
+    rtl = rep.get("rtl")
+    if rtl:
+        lo, hi = rtl["cycles_per_solve_min"], rtl["cycles_per_solve"]
+        cyc = n0(hi) if lo == hi else f"{n0(lo)} to {n0(hi)}"
+        rows.append(("RTL in the loop",
+                     f"| RTL in the loop (mpc_rtl_core) | {cyc} cycles per solve; {rtl['steps_mismatched']} of "
+                     f"{n0(rtl['steps_compared'])} steps differ from mpc_csim |"))
+    syn = rep.get("synthesis")
+    if syn:
+        b = syn.get("budget", {})
+        rows.append(("core", f"| core `{syn['core']}` (Yosys, Cyclone V ALMs) | {n0(syn['lut6'])} LUT6, "
+                     f"{n0(syn['ff'])} FF, {syn['mul18']:g} mul18, {n0(syn['bram_bits'])} memory bits "
+                     f"(budget {n0(b.get('lut6', 0))} LUT6, {b.get('mul18', 0):g} mul18) |"))
+        top = next((x for x in syn.get("blocks", []) if x.get("block") == syn.get("top")), None)
+        if top:
+            rows.append(("board", f"| board `{top['block']}` | {n0(top['lut6'])} LUT6, {n0(top['ff'])} FF; "
+                         f"logic depth {top.get('logic_depth_flat', top.get('logic_depth'))} levels, flattened |"))
+    link = rep.get("link")
+    if link and "loop_latency_us" in link:
+        rows.append(("loop latency", f"| loop latency over the serial link at {n0(link['baud'])} baud | "
+                     f"{link['loop_latency_us']:.1f} us (with t_prev {link['loop_latency_us_max']:.1f} us; "
+                     f"the frames alone {link['frames_time_us']:.0f} us) |"))
+    q = rep.get("allocator_quality")
+    if q:
+        rows.append(("PSO gap", f"| PSO against the exact optimum ({n0(q['instances'])} closed-loop requests) | "
+                     f"median {pct(q['pso_gap_median_pct'])}, p99 {pct(q['pso_gap_p99_pct'])}, "
+                     f"max {pct(q['pso_gap_max_pct'])} |"))
+    fx = rep.get("fixed_point")
+    if fx:
+        rows.append(("fixed-point gap", f"| fixed point against the golden PSO ({n0(fx['instances'])} requests) | "
+                     f"median {pct(fx['cost_gap_vs_golden_median_pct'])}, p99 "
+                     f"{pct(fx['cost_gap_vs_golden_p99_pct'])}, max {pct(fx['cost_gap_vs_golden_max_pct'])} |"))
+    return rows
+
+
+def block(rep, target):
+    """[(key, line)]: the whole block; key None for lines that are not compared."""
+    names = list(rep["scenarios"].keys())
+    paper = [n for n in PAPER_SCENARIOS if n in names]
+    critical = [n for n in names if n not in paper]
+    out = [(None, BEGIN), (None, "")]
+    out += [(("figure", k) if k else None, line) for k, line in figures(rep, target)]
+    out += [(None, ""), (None, "The paper's two runs:"), (None, "")]
+    out += [(("paper",) + k if k else None, line) for k, line in scenario_table(rep, paper, False)]
+    if critical:
+        out += [(None, ""), (None, "The critical driving condition:"), (None, "")]
+        out += [(("critical",) + k if k else None, line) for k, line in scenario_table(rep, critical, True)]
+    out += [(None, ""), (None, END)]
+    return out
+
+
+def parse_committed(lines):
+    """{key: row} from the README's block, keyed as block() keys its rows."""
+    rows = {}
+    section = None
+    scenario = None
+    for line in lines:
+        if line.startswith("The paper's two runs"):
+            section = "paper"
+        elif line.startswith("The critical driving condition"):
+            section = "critical"
+        if not line.startswith("| ") or line.startswith("| figure") or line.startswith("| scenario"):
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if section is None:
+            rows[("figure", cells[0])] = line
+            continue
+        m = re.match(r"`([^`]+)`", cells[0])
+        if m:
+            scenario = m.group(1)
+        rows[(section, scenario, cells[1].split(" = ")[0])] = line
+    return rows
+
+
+def figure_key(line):
+    return line.strip().strip("|").split("|")[0].strip()
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--report", required=True, metavar="DIR", help="the report directory (report.json)")
+    ap.add_argument("--target", metavar="JSON", help="build/rtl/generated/tva_target.json (cycle model, paper figures)")
+    ap.add_argument("--readme", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "README.md"))
+    mode = ap.add_mutually_exclusive_group(required=True)
+    mode.add_argument("--write", action="store_true", help="write the block into the README")
+    mode.add_argument("--check", action="store_true", help="compare the README's block with the report's rows")
+    mode.add_argument("--print", action="store_true", help="print the block")
+    a = ap.parse_args(argv)
+    try:
+        with open(os.path.join(a.report, "report.json")) as f:
+            rep = json.load(f)
+        target = None
+        if a.target:
+            with open(a.target) as f:
+                target = json.load(f)
+        if "scenarios" not in rep or not rep["scenarios"]:
+            raise ValueError(f"{a.report}/report.json has no scenarios")
+        with open(a.readme) as f:
+            text = f.read().split("\n")
+    except (OSError, ValueError, KeyError) as e:
+        print(f"readme_results.py: {e}", file=sys.stderr)
+        return 2
+    try:
+        i, j = text.index(BEGIN), text.index(END)
+    except ValueError:
+        print(f"readme_results.py: {a.readme} has no results block (the lines {BEGIN!r} and {END!r})",
+              file=sys.stderr)
+        return 2
+    new = block(rep, target)
+    if a.print:
+        print("\n".join(line for _, line in new))
+        return 0
+    if a.write:
+        text[i:j + 1] = [line for _, line in new]
+        with open(a.readme, "w") as f:
+            f.write("\n".join(text))
+        print(f"readme_results.py: {a.readme}: results block written ({len(new)} lines)")
+        return 0
+    committed = parse_committed(text[i + 1:j])
+    fresh = {}
+    for k, line in new:
+        if k is None:
+            continue
+        key = ("figure", figure_key(line)) if k[0] == "figure" else k
+        fresh[key] = line
+    bad = []
+    for key, line in fresh.items():
+        old = committed.get(key)
+        cells = lambda s: [c.strip() for c in s.strip().strip("|").split("|")]
+        if old is None:
+            bad.append(f"  {key}: not in the README's block\n    fresh:  {line}")
+        elif key[0] != "figure" and cells(old)[2:] != cells(line)[2:] or key[0] == "figure" and old != line:
+            bad.append(f"  {key}:\n    README: {old}\n    fresh:  {line}")
+    if bad:
+        print(f"readme_results.py: {len(bad)} of {len(fresh)} rows of {a.readme}'s results block differ from "
+              f"{a.report}/report.json (scripts/run.sh writes the block):\n" + "\n".join(bad), file=sys.stderr)
+        return 1
+    print(f"readme_results.py: {len(fresh)} rows of the results block equal the fresh report's "
+          f"({len(committed) - len(fresh)} rows it cannot fill left alone)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
