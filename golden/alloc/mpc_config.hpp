@@ -16,8 +16,8 @@ struct MpcWeights {
   double p_front = 0.2597e5;
   double p_rear = 2.2042e5;
   // Slip penalty of eq. (18), weight left open by the paper. The cost adds
-  // w_slip * E_i(k+j)^2 for every wheel and predicted step. With w_slip = 1e5 a slip 10 % beyond
-  // kappa_max (E = 0.1) costs 1000, as much as a 0.34 kNm yaw-moment error or a 0.37 kNm torque
+  // w_slip * E_i(k+j)^2 for every wheel and predicted step. With w_slip = 1e6 a slip 10 % beyond
+  // kappa_max (E = 0.1) costs 10,000, as much as a 1.08 kNm yaw-moment error or a 1.15 kNm torque
   // held on one wheel: large enough that the optimum stays at the slip limit on low friction,
   // small enough that the cost stays well scaled for the solver (same order as P).
   double w_slip = 1.0e6;

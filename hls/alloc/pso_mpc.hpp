@@ -9,8 +9,8 @@
 //                    with one reciprocal / exp unit used sequentially (fx_math.hpp),
 //   coords_to_torques(), repair(), torques_to_coords() - the Hadamard basis and the box repair
 //                    of golden/alloc/torque_space.hpp,
-//   cost()         - the cost of golden/alloc/mpc_model.hpp (eqs. (15)-(24)), pipelined in
-//                    hardware at one plan per clock,
+//   cost()         - the cost of golden/alloc/mpc_model.hpp (eqs. (15)-(24)), one plan every
+//                    FxConfig::eval_interval clocks in hardware (the evaluator's pipeline),
 //   move_particle(), init_position() - one particle's PSO move / random initial position (the
 //                    evaluator's first stages),
 //   PsoMpcT::run() - the PSO exactly as the SPECIFICATION of golden/alloc/pso.hpp says.

@@ -134,10 +134,10 @@ sys.stdout.write(got.hex())
 )PY";
 
 TEST(PtyBridge, PyserialClientGetsTheBoardsAnswers) {
-  if (!python_has_serial()) {
-    GTEST_SKIP() << kPython << " has no 'serial' module (Debian python3-serial; scripts/setup.sh "
-                 << "installs it)";
-  }
+  // scripts/setup.sh installs python3-serial: a machine without it is not set up, and the test
+  // fails rather than passing unseen.
+  ASSERT_TRUE(python_has_serial()) << kPython << " has no 'serial' module (Debian python3-serial; "
+                                   << "scripts/setup.sh installs it)";
   for (const long long baud : {proto::kBaudFast, proto::kBaudSlow}) {
     SCOPED_TRACE("baud " + std::to_string(baud));
     EchoBoard board(baud, invert);
@@ -162,7 +162,7 @@ TEST(PtyBridge, PyserialClientGetsTheBoardsAnswers) {
 }
 
 TEST(PtyBridge, SocatClientGetsTheBoardsAnswers) {
-  if (::access("/usr/bin/socat", X_OK) != 0) GTEST_SKIP() << "/usr/bin/socat not installed";
+  ASSERT_EQ(::access("/usr/bin/socat", X_OK), 0) << "/usr/bin/socat not installed (scripts/setup.sh installs it)";
   const long long baud = proto::kBaudFast;
   EchoBoard board(baud, invert);
   Served s(board, baud);
