@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""README.md's results block, generated from a report (report.json of scripts/run.sh).
+"""README.md's generated blocks, from a report (report.json of scripts/run.sh).
 
-The block lies between the lines
-
-    <!-- results:begin ... -->
-    <!-- results:end -->
-
-of README.md and holds the headline figures (cycles, solve time, resources, loop latency, the
-PSO's and the fixed point's gaps) and the closed-loop tables of every scenario. It is written by
-`scripts/run.sh` (`--write`) and nothing else; the prose of the README points to it.
+Each block lies between the lines `<!-- NAME:begin ... -->` and `<!-- NAME:end -->` of
+README.md:
+  results       the headline figures (cycles, resources, loop latency, the PSO's and the fixed
+                point's gaps, solve times, the link fault campaign) and the closed-loop tables of
+                every scenario;
+  paper         the paper's Table 3 beside this design;
+  design_space  the swarm sizes synthesised and measured (report.json design_space);
+  link          the loop latency over the serial link at each baud rate (report.json link.rates).
+They are written by `scripts/run.sh` (`--write`) and nothing else; the prose points to them.
 
 `--check` compares the committed block with the block a fresh report gives, row by row, on
 every row the fresh report can fill: a partial report (the suite's entry `readme_results` runs
@@ -28,8 +29,15 @@ import os
 import re
 import sys
 
-BEGIN = "<!-- results:begin (scripts/readme_results.py writes this block from build/report/report.json) -->"
-END = "<!-- results:end -->"
+BLOCKS = ("results", "paper", "design_space", "link")
+
+
+def begin(name):
+    return f"<!-- {name}:begin (scripts/readme_results.py writes this block from build/report/report.json) -->"
+
+
+def end(name):
+    return f"<!-- {name}:end -->"
 PAPER_SCENARIOS = ("dlc_mu0.3_60kmh", "dlc_mu0.8_80kmh")
 ALLOCATORS = ("none", "sca", "mpc_golden", "mpc_exact", "mpc_csim")
 TWINS = ("mpc_rtl_core", "mpc_rtl")  # shown on mpc_csim's row when every figure is equal
@@ -141,6 +149,18 @@ def figures(rep, target):
         rows.append(("PSO gap", f"| PSO against the exact optimum ({n0(q['instances'])} closed-loop requests) | "
                      f"median {pct(q['pso_gap_median_pct'])}, p99 {pct(q['pso_gap_p99_pct'])}, "
                      f"max {pct(q['pso_gap_max_pct'])} |"))
+    st = rep.get("solve_time_us")
+    if st:
+        parts = [f"{k} {st['solve.' + k]:.3g} us" for k in ("none", "sca", "mpc_golden", "mpc_exact", "mpc_csim")
+                 if "solve." + k in st]
+        rows.append(("solve time", f"| CPU time per solve on this machine ({st.get('machine', '')}; "
+                     f"`tva_bench_alloc`, varies with the load) | {', '.join(parts)} |"))
+    lf = rep.get("link_faults")
+    if lf:
+        rows.append(("link faults", f"| link fault campaign ({n0(lf['random_bytes'])} random bytes, "
+                     f"{n0(lf['corrupted_frames'])} corrupted frames among {n0(lf['good_requests'])} good "
+                     f"requests) | {n0(lf['solved'])} solved, {n0(lf['refused'])} refused, "
+                     f"{lf['unanswered']} unanswered, {lf['torque_mismatches']} torque mismatches |"))
     fx = rep.get("fixed_point")
     if fx:
         rows.append(("fixed-point gap", f"| fixed point against the golden PSO ({n0(fx['instances'])} requests) | "
@@ -149,25 +169,93 @@ def figures(rep, target):
     return rows
 
 
-def block(rep, target):
+def paper_table(rep, target):
+    """[(key, row)]: the paper's Table 3 beside this design (needs the target and the synthesis)."""
+    syn = rep.get("synthesis")
+    if not target or not syn:
+        return []
+    mhz = target["clock_hz"] / 1e6
+    cyc = target["solve_cycles"]
+    rows = [(None, "| | paper (Table 3) | this design | budget (`hls/alloc/target.hpp`) |"),
+            (None, "|---|---:|---:|---:|"),
+            ("cycles per solve", f"| cycles per solve (C++ cycle model = RTL) | {n0(target['paper_cycles'])} | "
+             f"{n0(cyc)} ({target['paper_cycles'] / cyc:.1f}x fewer) | |"),
+            ("solve time", f"| solve time at {mhz:g} MHz | {target['paper_time_ms']:.3f} ms | "
+             f"{cyc / mhz / 1000:.3f} ms | |"),
+            ("LUTs", f"| LUTs of the allocator core `{syn['core']}` | {n0(target['paper_luts'])} | {n0(syn['lut6'])} LUT6 "
+             f"({syn['lut6'] / target['budget_lut6'] * 100:.0f} % of the budget) | {n0(target['budget_lut6'])} |"),
+            ("multipliers", f"| 18x18 multipliers of the core (Stratix III) | not given | {syn['mul18']:g} (of the "
+             f"device's {target['device_mul18']}) | {target['budget_mul18']} |"),
+            ("FF", f"| flip-flops / memory bits of the core | | {n0(syn['ff'])} / {n0(syn['bram_bits'])} | |"),
+            ("depth", f"| logic levels, register to register (board, flattened) | slack {target['paper_slack_ns']:g} ns | "
+             f"{syn.get('logic_depth_flat', '')} | |")]
+    return rows
+
+
+def design_space_table(rep):
+    ds = rep.get("design_space")
+    if not ds:
+        return []
+    rows = [(None, "| swarm: particles x (1 + moves + pattern) | evaluations | cycles per solve | core LUT6 | mul18 | "
+                   "PSO gap p99, closed loop / critical |"),
+            (None, "|---|---:|---:|---:|---:|---|")]
+    for d in ds:
+        name = f"{d['particles']} x (1 + {d['iterations']} + {d['pattern_iterations']})"
+        gap = f"{pct(d['pso_gap_p99_pct'])} / {pct(d['pso_gap_p99_pct_critical'])}"
+        if d.get("pso_gap_p99_pct_sync") is not None:
+            gap += (f" (synchronous global best: {pct(d['pso_gap_p99_pct_sync'])} / "
+                    f"{pct(d['pso_gap_p99_pct_critical_sync'])})")
+        rows.append((name, f"| {name}{' (chosen)' if d.get('chosen') else ''} | {n0(d['evaluations'])} | "
+                     f"{n0(d['cycles_per_solve'])} | {n0(d['lut6'])} | {d['mul18']:g} | {gap} |"))
+    return rows
+
+
+def link_table(rep):
+    rates = rep.get("link", {}).get("rates")
+    if not rates:
+        return []
+    rows = [(None, "| baud (clocks per bit) | frames alone | loop latency | with t_prev (the long request) | "
+                   "share of the period |"),
+            (None, "|---|---:|---:|---:|---:|")]
+    for x in rates:
+        real = "" if abs(x["baud_actual"] / x["baud"] - 1) < 0.01 else f": {x['baud_actual'] / 1e6:.2f} Mbaud"
+        key = f"{n0(x['baud'])} ({x['clocks_per_bit']}{real})"
+        rows.append((key, f"| {key} | {x['frames_time_us']:,.0f} us | {x['loop_latency_us']:,.1f} us | "
+                     f"{x['loop_latency_us_max']:,.1f} us | {x['share_of_control_period_pct']:.2g} % |"))
+    return rows
+
+
+def block(name, rep, target):
     """[(key, line)]: the whole block; key None for lines that are not compared."""
-    names = list(rep["scenarios"].keys())
-    paper = [n for n in PAPER_SCENARIOS if n in names]
-    critical = [n for n in names if n not in paper]
-    out = [(None, BEGIN), (None, "")]
-    out += [(("figure", k) if k else None, line) for k, line in figures(rep, target)]
-    out += [(None, ""), (None, "The paper's two runs:"), (None, "")]
-    out += [(("paper",) + k if k else None, line) for k, line in scenario_table(rep, paper, False)]
-    if critical:
-        out += [(None, ""), (None, "The critical driving condition:"), (None, "")]
-        out += [(("critical",) + k if k else None, line) for k, line in scenario_table(rep, critical, True)]
-    out += [(None, ""), (None, END)]
+    out = [(None, begin(name)), (None, "")]
+    if name == "results":
+        names = list(rep["scenarios"].keys())
+        paper = [n for n in PAPER_SCENARIOS if n in names]
+        critical = [n for n in names if n not in paper]
+        out += [(("figure", k) if k else None, line) for k, line in figures(rep, target)]
+        out += [(None, ""), (None, "The paper's two runs:"), (None, "")]
+        out += [(("paper",) + k if k else None, line) for k, line in scenario_table(rep, paper, False)]
+        if critical:
+            out += [(None, ""), (None, "The critical driving condition:"), (None, "")]
+            out += [(("critical",) + k if k else None, line) for k, line in scenario_table(rep, critical, True)]
+    elif name == "paper":
+        out += [(("row", k) if k else None, line) for k, line in paper_table(rep, target)]
+    elif name == "design_space":
+        out += [(("row", k) if k else None, line) for k, line in design_space_table(rep)]
+    else:
+        out += [(("row", k) if k else None, line) for k, line in link_table(rep)]
+    out += [(None, ""), (None, end(name))]
     return out
 
 
-def parse_committed(lines):
-    """{key: row} from the README's block, keyed as block() keys its rows."""
+def parse_committed(name, lines):
+    """{key: row} from the README's block, keyed as check() keys the fresh rows."""
     rows = {}
+    if name != "results":
+        table = [line for line in lines if line.startswith("| ")]
+        for line in table[1:]:  # the first is the header
+            rows[("row", row_key(line))] = line
+        return rows
     section = None
     scenario = None
     for line in lines:
@@ -190,6 +278,10 @@ def parse_committed(lines):
 
 def figure_key(line):
     return line.strip().strip("|").split("|")[0].strip()
+
+
+def row_key(line):
+    return figure_key(line).replace(" (chosen)", "")
 
 
 def main(argv=None):
@@ -216,44 +308,64 @@ def main(argv=None):
     except (OSError, ValueError, KeyError) as e:
         print(f"readme_results.py: {e}", file=sys.stderr)
         return 2
-    try:
-        i, j = text.index(BEGIN), text.index(END)
-    except ValueError:
-        print(f"readme_results.py: {a.readme} has no results block (the lines {BEGIN!r} and {END!r})",
-              file=sys.stderr)
-        return 2
-    new = block(rep, target)
+    bad, n_fresh, n_left = [], 0, 0
+    printed = []
+    for name in BLOCKS:
+        try:
+            i, j = text.index(begin(name)), text.index(end(name))
+        except ValueError:
+            print(f"readme_results.py: {a.readme} has no {name} block (the lines {begin(name)!r} and "
+                  f"{end(name)!r})", file=sys.stderr)
+            return 2
+        new = block(name, rep, target)
+        if a.print:
+            printed += [line for _, line in new]
+            continue
+        if a.write:
+            text[i:j + 1] = [line for _, line in new]
+            continue
+        committed = parse_committed(name, text[i + 1:j])
+        fresh = {}
+        for k, line in new:
+            if k is None:
+                continue
+            if k[0] == "figure":
+                key = ("figure", figure_key(line))
+            elif k[0] == "row":
+                key = ("row", row_key(line))
+            else:
+                key = k
+            fresh[key] = line
+        n_fresh += len(fresh)
+        n_left += len(committed) - len(fresh)
+        for key, line in fresh.items():
+            old = committed.get(key)
+            if old is None:
+                bad.append(f"  {name} {key}: not in the README's block\n    fresh:  {line}")
+            elif key[0] in ("paper", "critical"):
+                if cells(old)[2:] != cells(line)[2:]:
+                    bad.append(f"  {name} {key}:\n    README: {old}\n    fresh:  {line}")
+            elif old != line:
+                bad.append(f"  {name} {key}:\n    README: {old}\n    fresh:  {line}")
     if a.print:
-        print("\n".join(line for _, line in new))
+        print("\n".join(printed))
         return 0
     if a.write:
-        text[i:j + 1] = [line for _, line in new]
         with open(a.readme, "w") as f:
             f.write("\n".join(text))
-        print(f"readme_results.py: {a.readme}: results block written ({len(new)} lines)")
+        print(f"readme_results.py: {a.readme}: blocks {', '.join(BLOCKS)} written")
         return 0
-    committed = parse_committed(text[i + 1:j])
-    fresh = {}
-    for k, line in new:
-        if k is None:
-            continue
-        key = ("figure", figure_key(line)) if k[0] == "figure" else k
-        fresh[key] = line
-    bad = []
-    for key, line in fresh.items():
-        old = committed.get(key)
-        cells = lambda s: [c.strip() for c in s.strip().strip("|").split("|")]
-        if old is None:
-            bad.append(f"  {key}: not in the README's block\n    fresh:  {line}")
-        elif key[0] != "figure" and cells(old)[2:] != cells(line)[2:] or key[0] == "figure" and old != line:
-            bad.append(f"  {key}:\n    README: {old}\n    fresh:  {line}")
     if bad:
-        print(f"readme_results.py: {len(bad)} of {len(fresh)} rows of {a.readme}'s results block differ from "
-              f"{a.report}/report.json (scripts/run.sh writes the block):\n" + "\n".join(bad), file=sys.stderr)
+        print(f"readme_results.py: {len(bad)} of {n_fresh} rows of {a.readme}'s generated blocks differ from "
+              f"{a.report}/report.json (scripts/run.sh writes the blocks):\n" + "\n".join(bad), file=sys.stderr)
         return 1
-    print(f"readme_results.py: {len(fresh)} rows of the results block equal the fresh report's "
-          f"({len(committed) - len(fresh)} rows it cannot fill left alone)")
+    print(f"readme_results.py: {n_fresh} rows of the generated blocks equal the fresh report's "
+          f"({n_left} rows it cannot fill left alone)")
     return 0
+
+
+def cells(s):
+    return [c.strip() for c in s.strip().strip("|").split("|")]
 
 
 if __name__ == "__main__":
