@@ -31,7 +31,7 @@ set_time_format -unit ns -decimal_places 3
 # The board oscillator on clk_i, the only clock of the design (no PLL: the 50 MHz of the paper
 # is used directly); 50 % duty cycle is the default waveform.
 create_clock -name clk_i -period $::tva(clock_period_ns) [get_ports {clk_i}]
-# No PLL in the design today; kept so that a PLL added later gets its output clocks derived.
+# The design has no PLL; this derives the output clocks of any PLL a user's board design adds.
 derive_pll_clocks
 # Adds the device's clock jitter and PLL uncertainty to every clock-to-clock transfer.
 derive_clock_uncertainty

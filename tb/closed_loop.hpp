@@ -1,5 +1,6 @@
 // The closed loop, one call per control period:
-//   plant output -> driver (delta_d) and speed controller (Tt) -> reference model (gamma_r)
+//   plant output -> driver (delta_d) and drive demand (Tt: pedal or speed controller,
+//   golden/control/drive_demand.hpp) -> reference model (gamma_r)
 //   -> upper controller (Mz_ref, delta_f) -> AllocRequest -> allocator (any tva::Allocator)
 //   -> plant.step({tc, delta_d + delta_f}, Ts).
 // The allocator is only seen through its interface, so the fixed-point model, the RTL or a

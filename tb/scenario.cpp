@@ -62,8 +62,8 @@ std::vector<Scenario> standard_scenarios() {
   //    every allocator more torque than its wheels carry at the lane change's peaks.
   //  - "_grip": the grip the lane change leaves. With the speed held, the lane change on
   //    mu = 0.3 peaks at |ay| = 2.66 m/s^2 = 0.905 mu g (dlc_mu0.3_60kmh); the friction circle
-  //    leaves sqrt(1 - 0.905^2) = 0.43 of mu M g for traction: Tt = 0.43 mu M g Re = 496 Nm.
-  //    Spread evenly that is 124 Nm a wheel; the yaw moment the upper controller asks for comes
+  //    leaves sqrt(1 - 0.905^2) = 0.425 of mu M g for traction: Tt = 0.425 mu M g Re = 494 Nm.
+  //    Spread evenly that is 123 Nm a wheel; the yaw moment the upper controller asks for comes
   //    on top of it at the outer wheels while the lane change unloads the inner ones.
   constexpr double kLaneChangeLateralShare = 0.905;  // max |ay| / (mu g), measured as above
   Scenario tr = lo;

@@ -1,4 +1,5 @@
-// Test scenarios: the paper's two double-lane-change runs (Section 5.2) and user-made ones.
+// Test scenarios: the paper's two double-lane-change runs (Section 5.2), its critical driving
+// condition (_traction, _grip), the climb, and user-made ones.
 #pragma once
 
 #include <string>

@@ -82,7 +82,7 @@ struct MpcConfig {
 // 758,607), so the PSO's plans must be that close to the optimum step after step. Measured J3e of
 // mpc_golden there (G = 4): 16 x (1 + 34 + 30) 746,526 (chosen); 8 x (1 + 34 + 30) 758,355;
 // 8 x (1 + 22 + 20) 836,019; 8 x (1 + 16 + 14) 1,040,700; 16 x (1 + 12 + 10) 1,043,550: below
-// about 1,000 evaluations mpc_golden loses J3e to sca (tests/tb LowFriction.MpcGoldenBeatsSca).
+// about 1,000 evaluations mpc_golden loses J3e to sca (tests/tb LowFriction.MpcGoldenBeatsScaOnAllThreeIndices).
 // The cost gap to the exact optimum, p99 over mpc_golden's 1,500 closed-loop requests of
 // dlc_mu0.3_60kmh | of the critical dlc_mu0.3_60kmh_traction: 16 x (1 + 34 + 30) 0.0013 % |
 // 0.0009 % (G = 0: 0.0015 % | 0.0009 %); 8 x (1 + 22 + 20) 0.052 % | 0.047 %. A solve of 1,040

@@ -22,12 +22,12 @@
 // threshold is therefore the slip at which the linear tyre reaches the friction limit mu Fz,
 // kl = mu Fz / Kx, never above kappa_max: the penalty acts where the real tyre saturates
 // (mu = 0.3: kl = 0.014 at the front, 500 Nm drives the model to 0.020), and on dry road it is
-// the paper's kappa_max-or-below. The stiffness itself stays that of eq. (10): the measured slip
-// that starts the prediction comes from the real tyre, whose slope at small slip is Kx whatever
-// mu is (Magic Formula: B C D = Kx), so state, dynamics and yaw moment stay consistent. (An
-// earlier variant capped the stiffness at mu Fz / kappa_max instead; it made the model's slip
-// dynamics up to 5x slower than the plant's and its yaw moment too small for the measured slip,
-// and the closed loop over-commanded torque.)
+// the paper's kappa_max-or-below. Below the friction limit the stiffness is that of eq. (10)
+// (past it, the secant of the next DECISION): the measured slip that starts the prediction comes
+// from the real tyre, whose slope at small slip is Kx whatever mu is (Magic Formula: B C D = Kx),
+// so state, dynamics and yaw moment stay consistent. (Capping the stiffness at mu Fz / kappa_max
+// instead would make the model's slip dynamics up to 5x slower than the plant's and its yaw moment
+// too small for the measured slip, and the closed loop over-commands torque.)
 //
 // DECISION (secant stiffness, SlipStiffness::kSecant, mpc_config.hpp). The paper's Fx = Ck kappa
 // (before eq. (11)) with Ck from eq. (10) alone is the tyre's slope at zero slip. A wheel past

@@ -2,7 +2,7 @@
 //
 // Values marked [T1] are Table 1 of Zhao et al., IET CTA 9(18) 2015. Values the paper leaves out
 // are chosen here, each with its source or reason. Everything else in the project (plant, upper
-// controller, allocators, and later the fixed-point configuration and the RTL package) reads
+// controller, allocators, the fixed-point configuration and the RTL package) reads
 // these numbers from here; nothing retypes them.
 //
 // Conventions (ISO 8855, vehicle axes): x forward, y left, z up; yaw rate positive to the left;

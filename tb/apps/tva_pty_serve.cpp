@@ -1,6 +1,6 @@
 // tva_pty_serve - serves the Verilated board top (rtl/board/tva_board_top) on a pseudo-terminal,
 // so that any serial program talks to it as to a real board: picocom, pyserial, socat, or the
-// plant itself (tva_sim --allocator mpc_serial --port <pty>). Prints the slave's path, serves until
+// plant itself (tva_sim --allocator mpc_serial:<pty>). Prints the slave's path, serves until
 // SIGINT / SIGTERM. Options: tb/link/pty_serve.hpp (--baud, faults, --link, --exit-on-hangup).
 #include <cstdio>
 #include <exception>

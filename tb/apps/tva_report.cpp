@@ -1,5 +1,5 @@
-// tva_report: both scenarios with every allocator, the allocator-quality evaluation, and
-// report.json + report.md + per-run trace and request CSVs in one directory.
+// tva_report: every scenario of tb/scenario.cpp with every allocator, the allocator-quality
+// evaluation, and report.json + report.md + per-run trace and request CSVs in one directory.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -83,11 +83,12 @@ tva::Json quality_section(const tva::QualityReport& q) {
 int run(int argc, char** argv) {
   using namespace tva;
   cli::Parser p("tva_report",
-                "Runs both scenarios of the paper (dlc_mu0.8_80kmh, dlc_mu0.3_60kmh) with the\n"
-                "allocators none, sca, mpc_golden, mpc_csim (the fixed-point C simulation) and\n"
-                "mpc_exact (unless --no-exact), and the Verilated RTL top in the loop (mpc_rtl_core,\n"
-                "compared with mpc_csim step by step; unless --no-rtl), evaluates the PSO against\n"
-                "the exact optimum on the\n"
+                "Runs every scenario (the paper's dlc_mu0.8_80kmh and dlc_mu0.3_60kmh, and the\n"
+                "critical condition's traction, grip and climb) with the allocators none, sca,\n"
+                "mpc_golden, mpc_csim (the fixed-point C simulation) and mpc_exact (unless\n"
+                "--no-exact), the Verilated RTL top in the loop (mpc_rtl_core, compared with\n"
+                "mpc_csim step by step; unless --no-rtl) and the board over the serial link\n"
+                "(mpc_rtl; unless --no-link), evaluates the PSO against the exact optimum on the\n"
                 "recorded mpc_golden requests and the fixed-point allocator against the golden\n"
                 "PSO on the requests of every run, and\n"
                 "writes report.json, report.md, trace_<scenario>_<allocator>.csv and\n"
@@ -98,7 +99,7 @@ int run(int argc, char** argv) {
   p.flag("no-rtl", "leave out the RTL-in-the-loop runs (mpc_rtl_core, the \"rtl\" section)");
   p.option("quality-instances", "N",
            "requests for the allocator-quality section: a block of N/2 from each scenario's "
-           "mpc_golden run (default: all of them, 3000)");
+           "mpc_golden run (default: all of them)");
   p.flag("no-quality", "leave out the allocator-quality and fixed-point sections");
   p.flag("link-quick", "link section: a 1.5 s bit-error run instead of the whole manoeuvre");
   p.flag("no-link", "leave out the board over the serial link (mpc_rtl, the \"link\" section)");

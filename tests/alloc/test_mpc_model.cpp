@@ -1,5 +1,5 @@
-// MPC prediction model and cost: discretisation, stiffness cap, hand-computed costs, gradient,
-// convexity.
+// MPC prediction model and cost: discretisation, slip limit and speed floor, secant stiffness,
+// hand-computed costs, gradient, convexity.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,7 @@
-// Closed loop on the paper's two scenarios: every allocator runs through, and the project's
-// acceptance test on mu = 0.3 (none loses yaw stability; sca and mpc_golden complete;
-// mpc_golden beats sca on J1e, J2e and J3e).
+// Closed loop on the paper's two scenarios: none, sca, mpc_golden and mpc_exact run through, and
+// the project's acceptance test on mu = 0.3 (none loses yaw stability; sca and mpc_golden
+// complete; mpc_golden beats sca on J1e, J2e and J3e). Also: request recording, a spinning wheel
+// as a state of the run, full pedal on mu = 0.1, and the traction scenario's pedal demand.
 #include <gtest/gtest.h>
 
 #include <map>
