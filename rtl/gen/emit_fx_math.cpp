@@ -1,6 +1,7 @@
 // emit_fx_math.cpp - section "fx_math" of tva_cfg_pkg (see sv_emitter.hpp): the internal word
-// lengths and constants of hls/alloc/fx_math.hpp that the units in rtl/arith/ need, and the two
-// ROM modules (2^(k/64) and the reciprocal seed) as generated case tables.
+// lengths and constants of hls/alloc/fx_math.hpp that the set-up's reciprocal and exps
+// (rtl/setup/tva_setup.sv) need, and the two ROM modules (2^(k/64) and the reciprocal seed) as
+// generated case tables.
 #include "alloc/config.hpp"
 #include "alloc/fx_math.hpp"
 #include "sv_emitter.hpp"
@@ -34,14 +35,6 @@ void emit_fx_math(SvEmitter& e) {
   e.int_param("ExpSmallZI", f::kExpSmallZI, "integer bits of z in exp_small (signed)");
   e.int_param("ExpSmallWideI", f::kExpSmallWideI, "integer bits of exp_small's shift word");
   e.int_param("ExpWideGuard", f::kExpWideGuard, "extra fraction bits of the shift words");
-  // tva_fx_exp_small and tva_fx_exp_neg on one 2^f core (tva_setup): the word each sends along
-  // with f (exp_small: floor(z); exp_neg: {s > OutF + 1, -floor(-z)}) in one width.
-  {
-    using Y = hls::FxConfig::YT;  // exp_neg's input in the set-up
-    constexpr int neg_zi = (Y::i_width > 0 ? Y::i_width : 0) + f::kExpNegZGuard;
-    constexpr int side = neg_zi + 1 > f::kExpSmallZI ? neg_zi + 1 : f::kExpSmallZI;
-    e.int_param("ExpCoreSideW", side, "side word of a shared 2^f core (tva_fx_exp2_frac)");
-  }
 
   e.comment("recip: Newton-Raphson");
   e.fixed_type<f::RecipNrT>("RecipNr", "y, AC_RND, AC_SAT");

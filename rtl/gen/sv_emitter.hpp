@@ -120,7 +120,7 @@ class SvEmitter {
 
 // Sections, one per RTL area (each in its own emit_*.cpp).
 void emit_config(SvEmitter& e);   // sizes, request/response, PSO, model and cost types, constants
-void emit_fx_math(SvEmitter& e);  // reciprocal / exp units: internal widths, ROMs
+void emit_fx_math(SvEmitter& e);  // the set-up's reciprocal and exps: internal widths, ROMs
 void emit_setup(SvEmitter& e);    // model set-up pipeline: internal widths
 void emit_swarm(SvEmitter& e);    // evaluator and swarm: internal widths, schedule
 void emit_link(SvEmitter& e);     // serial protocol and UART timing (hls/link/protocol.hpp)

@@ -4,12 +4,9 @@ set(TVA_RTL_LINK_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/tva_frame_rx.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/tva_frame_tx.sv
     CACHE INTERNAL "rtl/link sources")
-# Each module at its default parameter (lint and Yosys ctests come with tva_rtl_unit), and the
-# bench top with the decoder at both payload sizes (tests/rtl/link).
+# Each module at its default parameter (lint and Yosys ctests come with tva_rtl_unit); the bench
+# top with the decoder at both payload sizes is in tests/rtl/link.
 tva_rtl_unit(tva_rtl_link_rx TOP tva_frame_rx
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tva_frame_rx.sv LABELS link)
 tva_rtl_unit(tva_rtl_link_tx TOP tva_frame_tx
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tva_frame_tx.sv LABELS link)
-tva_rtl_unit(tva_rtl_link_rx_pair TOP tva_frame_rx_pair
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tva_frame_rx.sv ${CMAKE_CURRENT_SOURCE_DIR}/tva_frame_rx_pair.sv
-  LABELS link)

@@ -1,5 +1,6 @@
-# rtl/setup: the per-solve model set-up tva_setup (README.md). Uses the reciprocal and exp units
-# of rtl/arith (TVA_RTL_ARITH_SOURCES, defined before this folder is added).
+# rtl/setup: the per-solve model set-up tva_setup (README.md). Uses the datapath primitives and
+# the generated ROMs of rtl/arith (TVA_RTL_FX_SOURCES, TVA_RTL_ARITH_SOURCES, defined before this
+# folder is added).
 set(TVA_RTL_SETUP_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_setup_sca.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/tva_setup.sv

@@ -5,3 +5,5 @@ foreach(_part rng arith setup swarm top uart link board)
     add_subdirectory(${_part})
   endif()
 endforeach()
+# The hierarchy of rtl/: every module reached from the FPGA top (structure/README.md).
+add_subdirectory(structure)

@@ -4,6 +4,10 @@
 # tva_add_test passes one label through gtest_discover_tests (a second one would be read as a
 # property name): "rtl" there, "link" for every test of this folder as a directory label.
 set_property(DIRECTORY APPEND PROPERTY LABELS link)
+# The bench top tva_frame_rx_pair.sv: the decoder at both payload sizes on one byte stream.
+tva_rtl_unit(tva_rtl_link_rx_pair TOP tva_frame_rx_pair
+  SOURCES ${TVA_RTL_DIR}/link/tva_frame_rx.sv ${CMAKE_CURRENT_SOURCE_DIR}/tva_frame_rx_pair.sv
+  LABELS link)
 foreach(_t rx rx_pair tx)
   tva_add_test(test_rtl_link_${_t} SOURCES test_frame_${_t}.cpp
     LIBS tva_rtl_link_${_t} tva_hls_link LABELS rtl)

@@ -1,7 +1,7 @@
 // tva_frame_rx_pair.sv - bench top: two tva_frame_rx on one byte stream, one at the request's
 // payload size (the board's decoder, the default parameter) and one at the response's (a
 // host-side decoder in RTL, and a second parameter value), so that one Verilated model checks
-// both configurations against their cycle models (tests/rtl/link). Not used on the board.
+// both configurations against their cycle models (test_frame_rx_pair.cpp). Not used on the board.
 `default_nettype none
 
 module tva_frame_rx_pair (
