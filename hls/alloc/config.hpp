@@ -165,6 +165,9 @@ struct FxConfigT {
   static constexpr int pattern_levels =
       pattern_iterations == 0 ? 1 : (pattern_iterations + pattern_level_iterations - 1) / pattern_level_iterations;
   static constexpr int repair_passes = kRepairPasses;
+  // Operand width of one Stratix III DSP multiplier (18x18): the limb of the RTL's exact
+  // products (rtl/arith tva_mul_limbs, tva_fx_square; the set-up's product engine).
+  static constexpr int limb_width = 18;
   static constexpr int warm_particles = 3;                      // pso.hpp kPsoWarmParticles
   static_assert(particles >= warm_particles, "the warm starts need 3 particles");
   static_assert((particles & (particles - 1)) == 0, "P is a power of two (mpc_config.hpp)");
@@ -409,7 +412,7 @@ struct FxConfigT {
   // terminal squares share units over a particle's last clocks, so L is 14: a solve takes
   // setup_cycles() + (I + N + 1) P T + L + 2 cycles (cycle_model.hpp solve_cycles()): the particles
   // follow each other without a gap, the iterations too (the gbest is delayed, below).
-  static constexpr int eval_interval = 6;
+  static constexpr int eval_interval = 2 * horizon;
   // G, the gbest delay in evaluations (golden mpc_config.hpp PsoConfig::gbest_delay): particle
   // e's result is written at slot T e + T + L - 2, and particle e' takes the gbest register at
   // the edge that ends slot T e' - 1 (rtl/swarm/tva_swarm.sv), so e' sees e when

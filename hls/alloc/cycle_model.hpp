@@ -1,52 +1,22 @@
 // cycle_model.hpp - clock cycles of one solve on the intended hardware schedule of pso_mpc.hpp.
 // The RTL is held to this number exactly (same schedule, same latencies).
 //
-// Operator latencies (registered outputs): multiplier 1 cycle; reciprocal 7 (normalise, seed ROM,
-// two Newton steps of two products each, denormalise); exp 6 (x log2 e, ROM + remainder, three
-// polynomial products, ROM x polynomial and shift). Each unit is pipelined with II = 1.
+// Operator latency (registered output): a product and its narrowing, 1 cycle (kMulLatency); the
+// reciprocal and the exps are sequences of such steps on the set-up's product engine.
 //
 // SET-UP (per solve, rtl/setup/tva_setup.sv): one product engine (one exact product per clock,
 // 36 x 54 bits on six 18x18 multipliers) under a step sequencer; every product of the set-up,
-// the reciprocal's Newton steps (1/V, 1/h, 1/y) and the 2^f polynomial (exp_small, exp_neg)
-// included, is one step of one clock, its narrowing (AC_RND/AC_SAT of the C++ type) selected by
-// the step. Edge 1 = the request register; the prologue's step p is written at edge 2 + p, then
-// wheel i's step s at edge 2 + P + W i + s (P = kSetupPrologueSteps.size(), W =
-// setup_wheel_steps(), H = kHorizon):
-//   prologue  0      V normalised (leading one, seed ROM);  Mz_ref [kNm];  Tt, t_prev clamps, x0
-//             1..4   1/V: two Newton steps (m y;  y (2 - m y))
-//             5      1/V = y 2^q (the engine shifts), rounded into InvSpeedT
-//             6      D = Mz_ref ScaGain (SCA warm start, compares and adds one edge later)
-//             7      b Ts = BTsCoef / V
-//   wheel     0      dfz = Fz / Fz0 - 1;  t_prev clamp;  |kappa| normalised for 1/|kappa|
-//             1..4   1/|kappa|: two Newton steps
-//             5      1/|kappa| = y 2^q, rounded into InvKappaT
-//             6, 7   pkx3 dfz;  lin = pkx1 + pkx2 dfz
-//             8..12  exp_small: z = x log2 e, t, t^2, t/6, t^3/6
-//             13     coef = c1 + c2 (kappa + 1);  polynomial 1 + t + t^2/2 + t^3/6 (no product)
-//             14     ROM x polynomial
-//             15     exp = 2^f << m (no product);  mu Fz (exact)
-//             16     h = lin exp
-//             17     Kx = Fz h;  h normalised for 1/h
-//             18..21 1/h: two Newton steps
-//             22     1/h = y 2^q, rounded into InvHT
-//             23     |kappa| h (exact) compared with mu: past the friction limit?
-//             24     secant mu Fz (1/|kappa|) into CkT;  Ck = secant or Kx
-//             25     coef Ck (exact)
-//             26     klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)
-//             27     gain = (d/2) side Ck
-//             28     y = coef Ck / V
-//             29     exp_neg: -z = -y log2 e;  y normalised for 1/y
-//             30..37 1/y's Newton steps (30, 32, 34, 36) between exp_neg's t, t^2, t/6, t^3/6
-//             38     1/y = y 2^q, rounded into InvYT;  exp_neg's polynomial
-//             39     exp_neg's ROM x polynomial
-//             40     y^2 of the series;  exp(-y) = 2^f >> s (no product)
-//             41     y^3 of the series;  Phi = PhiT(exp(-y))
-//             42, 43 y^2 / 6, y^3 / 24 (exact)
-//             44     g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y
-//             45     Gamma = b Ts g (= G_0)
-//             45 + 2k, 46 + 2m     G_k = Phi G_{k-1} (k = 1..H-1), M_m = g G_m (m = 0..H-1)
-//             45 + 2H + 2j, + 1    X_{j+1} = Phi X_j (X_0 = x0), g_i X_{j+1,i} into the exact
-//                                  sum of MzX_{j+1} (wheel 0 starts it, wheel 3 rounds it)
+// the reciprocal's Newton steps (1/V, 1/|kappa|, 1/h, 1/y) and the 2^f polynomial (exp_small,
+// exp_neg) included, is one step of one clock, its narrowing (AC_RND/AC_SAT of the C++ type)
+// selected by the step. Edge 1 = the request register; the prologue's step p is written at edge
+// 2 + p, then wheel i's step s at edge 2 + P + W i + s (P = kSetupPrologueSteps.size(), W =
+// setup_wheel_steps(), H = kHorizon). The steps are the tables kSetupPrologueSteps and
+// kSetupWheelBodySteps below (rtl/gen writes their indices into tva_cfg_pkg, SetupP* and SetupW*),
+// then the response form, four steps per horizon step after the body (B = its size):
+//   B + 2k, B + 1 + 2m    G_k = Phi G_{k-1} (k = 1..H-1; B itself is Gamma = G_0),
+//                         M_m = g G_m (m = 0..H-1)
+//   B + 2H + 2j, + 1      X_{j+1} = Phi X_j (X_0 = x0), g_i X_{j+1,i} into the exact sum of
+//                         MzX_{j+1} (wheel 0 starts it, wheel 3 rounds it)
 //   The polynomial is summed in the step after t^3/6 and the shift of 2^f has a step of its own
 //   (or shares one with a product of another chain): one carry chain after each product.
 //   => setup_cycles() = 1 + P + kWheels W = 1 + 8 + 4 x (45 + 4 x 3) = 237: wheel 3's MzX_H is
@@ -102,30 +72,81 @@
 namespace tva::hls {
 
 inline constexpr int kMulLatency = 1;
-inline constexpr int kRecipLatency = 7;
-inline constexpr int kExpLatency = 6;
 inline constexpr int kFinalCycles = 2;
 // DECISION: the set-up runs on one product engine, one product per clock, instead of a pipeline
 // with a multiplier per product (93.5 18x18 multipliers, 11,668 LUT6 in 37 cycles, measured
 // before the secant stiffness's seven steps, which would add to it): the
 // resource budget of target.hpp (core <= 20,000 LUT6, <= 64 multipliers) leaves the set-up 12
 // multipliers and 4,000 LUT6, and it runs once per solve, so it may take more clocks (237).
-// The steps are listed here (the RTL's step tables check their counts against these): the
-// prologue once per request, the wheel body and the response form (four steps per horizon step:
+// The steps are listed here (the RTL takes its step indices from them): the prologue once per
+// request, the wheel body and the response form (four steps per horizon step:
 // G, M, X, MzX) once per wheel. The secant stiffness (pso_mpc.hpp prediction_stiffness()) adds
 // seven steps per wheel: 1/|kappa| (four Newton products, the denormalisation), |kappa| h and
 // the secant; mu Fz takes exp_small's product-free shift step, the normalisation of |kappa| the
 // dfz step.
-inline constexpr std::array<std::string_view, 8> kSetupPrologueSteps{
-    "v_normalise", "v_newton1_my", "v_newton1_y", "v_newton2_my", "v_newton2_y", "v_denormalise", "sca_d",
-    "bts"};
-inline constexpr std::array<std::string_view, 45> kSetupWheelBodySteps{
-    "dfz_k_normalise", "k_newton1_my", "k_newton1_y", "k_newton2_my", "k_newton2_y", "k_denormalise",
-    "arg", "lin", "es_z", "es_t", "es_t2", "es_t6", "es_t3", "coef_es_poly", "es_rom_poly", "es_shift_mufz",
-    "h", "kx_h_normalise", "h_newton1_my", "h_newton1_y", "h_newton2_my", "h_newton2_y", "h_denormalise",
-    "kappa_h", "ck_secant", "coef_ck", "klim", "gain", "y", "en_z_y_normalise", "y_newton1_my", "en_t",
-    "y_newton1_y", "en_t2", "y_newton2_my", "en_t6", "y_newton2_y", "en_t3", "y_denormalise_en_poly",
-    "en_rom_poly", "ser_y2_en_shift", "ser_y3_phi", "ser_y2_6", "ser_y3_24", "g"};
+// One engine step of the set-up: its name (rtl/gen turns it into the RTL's step index, e.g.
+// v_normalise -> tva_cfg_pkg::SetupPVNormalise) and what it computes.
+struct SetupStep {
+  std::string_view name;
+  std::string_view what;
+};
+inline constexpr std::array<SetupStep, 8> kSetupPrologueSteps{{
+    {"v_normalise", "V = max(v, v_min) normalised (leading one, seed ROM); Mz_ref [kNm]; Tt, t_prev clamps, x0"},
+    {"v_newton1_my", "1/V Newton 1: m y"},
+    {"v_newton1_y", "1/V Newton 1: y (2 - m y)"},
+    {"v_newton2_my", "1/V Newton 2: m y"},
+    {"v_newton2_y", "1/V Newton 2: y (2 - m y)"},
+    {"v_denormalise", "1/V = y 2^q (the engine shifts), rounded into InvSpeedT"},
+    {"sca_d", "D = Mz_ref ScaGain (SCA warm start, compares and adds one edge later)"},
+    {"bts", "b Ts = BTsCoef / V"},
+}};
+inline constexpr std::array<SetupStep, 45> kSetupWheelBodySteps{{
+    {"dfz_k_normalise", "dfz = Fz / Fz0 - 1; t_prev clamp; |kappa| normalised for 1/|kappa|"},
+    {"k_newton1_my", "1/|kappa| Newton 1: m y"},
+    {"k_newton1_y", "1/|kappa| Newton 1: y (2 - m y)"},
+    {"k_newton2_my", "1/|kappa| Newton 2: m y"},
+    {"k_newton2_y", "1/|kappa| Newton 2: y (2 - m y)"},
+    {"k_denormalise", "1/|kappa| = y 2^q, rounded into InvKappaT"},
+    {"arg", "arg = pkx3 dfz"},
+    {"lin", "lin = pkx1 + pkx2 dfz"},
+    {"es_z", "exp_small: z = arg log2 e -> f, m"},
+    {"es_t", "exp_small: t = (f - k/64) ln 2"},
+    {"es_t2", "exp_small: t^2"},
+    {"es_t6", "exp_small: t / 6 (exact)"},
+    {"es_t3", "exp_small: t^3 / 6"},
+    {"coef_es_poly", "coef = c1 + c2 (kappa + 1); exp_small's polynomial 1 + t + t^2/2 + t^3/6 (no product)"},
+    {"es_rom_poly", "exp_small: ROM x polynomial"},
+    {"es_shift_mufz", "exp(arg) = 2^f << m (no product); mu Fz (exact)"},
+    {"h", "h = lin exp(arg)"},
+    {"kx_h_normalise", "Kx = Fz h; h normalised for 1/h"},
+    {"h_newton1_my", "1/h Newton 1: m y"},
+    {"h_newton1_y", "1/h Newton 1: y (2 - m y)"},
+    {"h_newton2_my", "1/h Newton 2: m y"},
+    {"h_newton2_y", "1/h Newton 2: y (2 - m y)"},
+    {"h_denormalise", "1/h = y 2^q, rounded into InvHT"},
+    {"kappa_h", "|kappa| h (exact) compared with mu: past the friction limit?"},
+    {"ck_secant", "secant mu Fz (1/|kappa|) into CkT; Ck = secant or Kx"},
+    {"coef_ck", "coef Ck (exact)"},
+    {"klim", "klim = min(kappa_max, mu / h) (kappa_max for Fz = 0)"},
+    {"gain", "gain = (d/2) side Ck"},
+    {"y", "y = coef Ck / V"},
+    {"en_z_y_normalise", "exp_neg: -z = -y log2 e -> f, s; y normalised for 1/y"},
+    {"y_newton1_my", "1/y Newton 1: m y"},
+    {"en_t", "exp_neg: t"},
+    {"y_newton1_y", "1/y Newton 1: y (2 - m y)"},
+    {"en_t2", "exp_neg: t^2"},
+    {"y_newton2_my", "1/y Newton 2: m y"},
+    {"en_t6", "exp_neg: t / 6"},
+    {"y_newton2_y", "1/y Newton 2: y (2 - m y)"},
+    {"en_t3", "exp_neg: t^3 / 6"},
+    {"y_denormalise_en_poly", "1/y = y 2^q, rounded into InvYT; exp_neg's polynomial"},
+    {"en_rom_poly", "exp_neg: ROM x polynomial"},
+    {"ser_y2_en_shift", "y^2 of the series; exp(-y) = 2^f >> s (no product)"},
+    {"ser_y3_phi", "y^3 of the series; Phi = PhiT(exp(-y))"},
+    {"ser_y2_6", "y^2 / 6 of the series (exact)"},
+    {"ser_y3_24", "y^3 / 24 of the series (exact)"},
+    {"g", "g = series (y < 2^small_y_log2) or (1 - exp(-y)) / y"},
+}};
 constexpr int setup_wheel_steps() { return static_cast<int>(kSetupWheelBodySteps.size()) + 4 * kHorizon; }
 
 // Set-up latency (see the SET-UP table above).

@@ -246,7 +246,7 @@ set tva_ii $::tva(eval_interval)
 set tva_setup_ii 0
 
 # ---- set-up (rtl/setup/tva_setup.sv, ::tva(setup_cycles) cycles), setup_model() and its parts
-# tva_setup: the wheels one after the other (wheel body steps 0..37 of cycle_model.hpp), every
+# tva_setup: the wheels one after the other (the wheel body steps of cycle_model.hpp), every
 # product one step of the one 36 x 54-bit engine, its narrowing selected by the step; the
 # Newton steps of 1/V, 1/h, 1/y and the 2^f polynomials of the exps are engine steps too.
 tva_cat_loop SETUP_WHEELS -PIPELINE_INIT_INTERVAL $tva_setup_ii \

@@ -141,16 +141,17 @@ inline constexpr int kClocksPerBitFast = clocks_per_bit(kBaudFast);
 // the simulated board quickly (tb/link, tva_link_faults).
 inline constexpr long long kBaudBringUp = 3'000'000;
 inline constexpr int kClocksPerBitBringUp = clocks_per_bit(kBaudBringUp);
-// Fourth setting: 6,250,000 baud, the UART's fastest (kMinClocksPerBit = 8 clocks per bit), for
-// board-to-board links and for the fault campaigns (tva_link_faults).
+// Fourth setting: 6,250,000 baud, the UART's fastest, for board-to-board links and for the fault
+// campaigns (tva_link_faults): the fewest clocks per bit of the four settings, the UART's limit
+// kMinClocksPerBit (8).
 inline constexpr long long kBaudMax = 6'250'000;
-inline constexpr int kClocksPerBitMax = clocks_per_bit(kBaudMax);
+inline constexpr int kClocksPerBitMin = clocks_per_bit(kBaudMax);
 static_assert(kClocksPerBitSlow == 434 && kClocksPerBitFast == 54 && kClocksPerBitBringUp == 17);
 // Width of a clocks-per-bit setting on the UART's ports (up to 65,535: 763 baud at 50 MHz).
 inline constexpr int kClocksPerBitWidth = 16;
 // Smallest setting the UART supports (mid-bit majority vote of three samples needs room).
 inline constexpr int kMinClocksPerBit = 8;
-static_assert(kClocksPerBitMax == kMinClocksPerBit);
+static_assert(kClocksPerBitMin == kMinClocksPerBit);
 
 // ---------------------------------------------------------------- header byte positions
 // Positions of the header bytes in a frame (the line order listed at the top of this file); the

@@ -12,7 +12,7 @@
 
 module tva_fx_square #(
   parameter int W      = 2,
-  parameter int LimbW  = 18,
+  parameter int LimbW  = tva_cfg_pkg::LimbW,
   parameter int SmallW = 4
 ) (
   input  logic [W-1:0]   a_i,

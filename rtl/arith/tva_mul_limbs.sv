@@ -14,7 +14,7 @@ module tva_mul_limbs #(
   parameter bit AS     = 1'b1,
   parameter int BW     = 2,
   parameter bit BS     = 1'b1,
-  parameter int LimbW  = 18,
+  parameter int LimbW  = tva_cfg_pkg::LimbW,
   parameter int SmallW = 4
 ) (
   input  logic [AW-1:0]    a_i,

@@ -76,7 +76,7 @@ module tva_board_top (
       2'd0:    clks_per_bit = CpbW'(tva_cfg_pkg::UartClocksPerBitSlow);
       2'd1:    clks_per_bit = CpbW'(tva_cfg_pkg::UartClocksPerBitFast);
       2'd2:    clks_per_bit = CpbW'(tva_cfg_pkg::UartClocksPerBitBringUp);
-      default: clks_per_bit = CpbW'(tva_cfg_pkg::UartClocksPerBitMax);
+      default: clks_per_bit = CpbW'(tva_cfg_pkg::UartClocksPerBitMin);
     endcase
   end
 

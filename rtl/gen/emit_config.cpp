@@ -21,6 +21,7 @@ void emit_config(SvEmitter& e) {
   e.int_param("PatternLevelIterations", C::pattern_level_iterations, "K: iterations per step size");
   e.int_param("PatternLevels", C::pattern_levels, "step sizes delta_0 2^-l");
   e.int_param("RepairPasses", C::repair_passes);
+  e.int_param("LimbW", C::limb_width, "operand width of one 18x18 multiplier: the limb of the exact products");
   e.int_param("WarmParticles", C::warm_particles);
   e.int_param("SlipFracBits", C::slip_frac_bits);
   e.int_param("CoefWidth", C::coef_width);
@@ -156,8 +157,6 @@ void emit_config(SvEmitter& e) {
     e.int_param("EvalSliceW", bits, "width of a slice number 0 .. EvalInterval - 1 (step slice / 2, half slice % 2)");
   }
   e.int_param("MulLatency", hls::kMulLatency);
-  e.int_param("RecipLatency", hls::kRecipLatency);
-  e.int_param("ExpLatency", hls::kExpLatency);
   e.int_param("SetupPrologueSteps", static_cast<long long>(hls::kSetupPrologueSteps.size()),
               "set-up: engine steps once per request");
   e.int_param("SetupWheelSteps", hls::setup_wheel_steps(), "set-up: engine steps per wheel");

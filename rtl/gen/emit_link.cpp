@@ -36,13 +36,13 @@ void emit_link(SvEmitter& e) {
   e.int_param("UartClocksPerBitSlow", l::kClocksPerBitSlow, "115,200 baud at 50 MHz");
   e.int_param("UartClocksPerBitFast", l::kClocksPerBitFast, "921,600 baud at 50 MHz");
   e.int_param("UartClocksPerBitBringUp", l::kClocksPerBitBringUp, "3,000,000 baud at 50 MHz");
-  e.int_param("UartClocksPerBitMax", l::kClocksPerBitMax, "6,250,000 baud at 50 MHz");
+  e.int_param("UartClocksPerBitMin", l::kClocksPerBitMin, "6,250,000 baud at 50 MHz: the fewest clocks per bit");
   e.int_param("BoardLedHoldBits", l::kLedHoldBits, "LED event hold: 2^bits clocks");
   // Refusals that can wait at once (rtl/board/tva_board_top.sv): request frames back to back at
   // the fastest setting complete at most (S + R) / Q + 1 times while one solve (S clocks) and its
   // response (R) are in progress (Q: the short request frame), plus one for the edge where a
   // short and a long frame complete together. While refusals go out (R < Q) the queue shrinks.
-  constexpr long long char_clocks = static_cast<long long>(l::kBitsPerChar) * l::kClocksPerBitMax;
+  constexpr long long char_clocks = static_cast<long long>(l::kBitsPerChar) * l::kClocksPerBitMin;
   constexpr long long solve = hls::solve_cycles();
   constexpr long long resp = l::kResponseFrameBytes * char_clocks;
   constexpr long long req = l::kRequestFrameBytes * char_clocks;

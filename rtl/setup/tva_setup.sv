@@ -22,52 +22,14 @@
 // value: most steps through one shared narrowing (AC_RND from bit NqR of the product, plus the
 // step's constant addend, then AC_SAT or AC_WRAP to the step's width; each such step shifts one
 // operand left so that its output LSB lands on bit NqR), the others through the rounding of
-// the unit they belong to (the reciprocal's Newton words, 2^f's terms, as in rtl/arith) or a
+// the unit they belong to (the reciprocal's Newton words, 2^f's terms, as in fx_math.hpp) or a
 // tva_fx_quant of their own (y, y^2, Phi, X_0, the series' g, MzX, the secant). The prologue (NP steps)
 // runs once per request, then the wheel steps (NW each) run for wheel 0, 1, .., Wheels-1 in
-// turn: done_o after edge 1 + NP + Wheels NW (hls/alloc/cycle_model.hpp setup_cycles(), same
-// step tables).
-//   prologue (step p written at edge 2 + p)
-//     0       V = max(v, v_min) normalised (leading one, seed ROM); Mz_ref [kNm] = Mz_ref
-//             InvScale; Tt clamp and status, x0
-//     1 .. 4  1/V: two Newton steps (m y into RecipCorr, corr = 2 - m y; y corr into RecipNr)
-//     5       1/V = y 2^q (the engine shifts: y x 2^q), rounded into InvSpeedT -> held
-//     6       D = Mz_ref ScaGain into the SCA warm start (tva_setup_sca, result one edge later)
-//     7       b Ts = BTsCoef / V
-//   wheel steps (wheel i's step s written at edge 2 + NP + NW i + s)
-//     0       dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o;  |kappa| normalised, seed of 1/|kappa|
-//     1 .. 4  1/|kappa|: two Newton steps
-//     5       1/|kappa| = y 2^q, rounded into InvKappaT
-//     6, 7    arg = pkx3 dfz;  lin = pkx1 + pkx2 dfz
-//     8 .. 12 exp_small(arg): z = arg log2 e, t, t^2, t/6, t^3/6
-//     13      coef = c1 + c2 (kappa + 1);  exp_small's polynomial 1 + t + t^2/2 + t^3/6
-//     14      exp_small: ROM x polynomial
-//     15      exp(arg) = 2^f << m (shift, round, clamp);  mu Fz (exact, MuFzT)
-//     16      h = lin exp(arg)
-//     17      Kx = Fz h;  h normalised for 1/h
-//     18 .. 21  1/h: two Newton steps
-//     22      1/h = y 2^q, rounded into InvHT
-//     23      |kappa| h (exact) > mu: past the linear tyre's friction limit (and Fz > 0)
-//     24      Ck = CkT(mu Fz (1/|kappa|)) past the limit, else Kx -> ck_o (secant stiffness)
-//     25      coef Ck (exact)
-//     26      klim = min(kappa_max, mu / h) (kappa_max for Fz = 0) -> klim_o
-//     27      gain = +-(d/2) Ck -> gain_o
-//     28      y = coef Ck / V
-//     29      exp_neg: -z = -y log2 e;  y normalised for 1/y
-//     30 .. 37  1/y's Newton steps (30, 32, 34, 36) interleaved with exp_neg's t (31), t^2
-//             (33), t/6 (35), t^3/6 (37)
-//     38      1/y = y 2^q, rounded into InvYT;  exp_neg's polynomial
-//     39      exp_neg: ROM x polynomial
-//     40      series y^2;  exp(-y) = 2^f >> s (shift, round, clamp)
-//     41      series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-//     42, 43  series y^2 / 6, y^3 / 24 (exact)
-//     44      g = series (y < 2^SmallYLog2) or (1 - exp(-y)) / y
-//     45      Gamma = b Ts g -> gamma_o (G_0)
-//     45 + 1 + 2m   M_m = g G_m -> mc_o (m = 0..H-1)
-//     45 + 2k       G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
-//     45 + 2H + 2j  X_{j+1} = Phi X_j -> xs_o (X_0 = x0)
-//     46 + 2H + 2j  g X_{j+1} added to MzX_{j+1}'s exact sum (wheel 0 starts it); wheel
-//                   Wheels-1 rounds it -> mzx_o;  NW = 45 + 4H (57), SetupCycles = 1 + 8 + 4 NW
+// turn: prologue step p is written at edge 2 + p, wheel i's step s at edge 2 + NP + NW i + s,
+// done_o after edge 1 + NP + Wheels NW (hls/alloc/cycle_model.hpp setup_cycles()). The steps,
+// what each computes and their order are the tables of hls/alloc/cycle_model.hpp
+// (kSetupPrologueSteps, kSetupWheelBodySteps, then the response form); the indices below are
+// the package's SetupP* / SetupW* (rtl/gen/emit_setup.cpp), named as in the RTL.
 // Secant stiffness (pso_mpc.hpp prediction_stiffness()): the reciprocal takes |kappa| (KappaMagT,
 // left-aligned like V, h, y), the friction-limit test compares the exact |kappa| h with mu, and
 // the secant has a tva_fx_quant of its own (it drops more bits than the shared narrowing's R).
@@ -225,70 +187,71 @@ module tva_setup #(
   localparam logic [tva_cfg_pkg::ScaGainW-1:0] ScaGain = tva_cfg_pkg::ScaGainRaw;
 
   // ---------------------------------------------------------------- schedule (step tables)
-  // Prologue steps (once per request; step p runs while pon_q[p], its results are written at
-  // edge 2 + p). The names are those of hls/alloc/cycle_model.hpp kSetupPrologueSteps.
-  localparam int PNv  = 0;  // V = max(v, v_min) normalised, seed of 1/V;  Mz_ref InvScale
-  localparam int PMy1 = 1;  // 1/V Newton 1: m y
-  localparam int PNy1 = 2;  //               y (2 - m y)
-  localparam int PMy2 = 3;  // 1/V Newton 2: m y
-  localparam int PNy2 = 4;  //               y (2 - m y)
-  localparam int PDnv = 5;  // 1/V = y 2^q (denormalised, rounded) -> held
-  localparam int PDd  = 6;  // Mz_ref ScaGain (SCA D)
-  localparam int PBts = 7;  // b Ts = BTsCoef / V
-  localparam int NP   = 8;
-  // Wheel steps (wheel i runs step s while on_q[s] and wh_q = i, i = 0..Wheels-1 in turn; the
-  // names are those of kSetupWheelBodySteps, then the response form, 4 Horizon steps).
-  localparam int SDfz  = 0;   // dfz = Fz InvFz0 - 1;  t_prev clamped -> tprev_o;  |kappa| normalised
-  localparam int SMyk1 = 1;   // 1/|kappa| Newton 1: m y
-  localparam int SNyk1 = 2;   //                     y (2 - m y)
-  localparam int SMyk2 = 3;   // 1/|kappa| Newton 2: m y
-  localparam int SNyk2 = 4;   //                     y (2 - m y)
-  localparam int SDnk  = 5;   // 1/|kappa| = y 2^q (denormalised, rounded)
-  localparam int SArg  = 6;   // arg = pkx3 dfz
-  localparam int SLin  = 7;   // lin = pkx1 + pkx2 dfz
-  localparam int SZs   = 8;   // exp_small: z = arg log2 e -> f, m
-  localparam int STs   = 9;   //   t = (f - k/64) ln 2
-  localparam int ST2s  = 10;  //   t^2
-  localparam int STss  = 11;  //   t / 6 (exact)
-  localparam int ST3s  = 12;  //   t^3 / 6
-  localparam int SCoef = 13;  // coef = c1 + c2 (kappa + 1);  exp_small's polynomial (no product)
-  localparam int SE2s  = 14;  //   2^(k/64) polynomial
-  localparam int SEs   = 15;  //   exp(arg) = 2^f << m (shift, round, clamp);  mu Fz (exact)
-  localparam int SH    = 16;  // h = lin exp(arg)
-  localparam int SCk   = 17;  // Kx = Fz h;  h normalised, seed of 1/h
-  localparam int SMyh1 = 18;  // 1/h Newton 1: m y
-  localparam int SNyh1 = 19;  //               y (2 - m y)
-  localparam int SMyh2 = 20;  // 1/h Newton 2: m y
-  localparam int SNyh2 = 21;  //               y (2 - m y)
-  localparam int SDnh  = 22;  // 1/h = y 2^q (denormalised, rounded)
-  localparam int SKh   = 23;  // |kappa| h > mu (exact): past the friction limit
-  localparam int SSec  = 24;  // Ck = secant mu Fz (1/|kappa|) or Kx -> ck_o
-  localparam int SP    = 25;  // coef Ck (exact)
-  localparam int SKl   = 26;  // klim = min(kappa_max, mu / h) -> klim_o
-  localparam int SGn   = 27;  // gain = +-(d/2) Ck -> gain_o
-  localparam int SY    = 28;  // y = coef Ck / V
-  localparam int SZn   = 29;  // exp_neg: -z = -y log2 e -> f, s;  y normalised, seed of 1/y
-  localparam int SMyy1 = 30;  // 1/y Newton 1: m y
-  localparam int STn   = 31;  // exp_neg t
-  localparam int SNyy1 = 32;  // 1/y Newton 1: y (2 - m y)
-  localparam int ST2n  = 33;  // exp_neg t^2
-  localparam int SMyy2 = 34;  // 1/y Newton 2: m y
-  localparam int STsn  = 35;  // exp_neg t / 6
-  localparam int SNyy2 = 36;  // 1/y Newton 2: y (2 - m y)
-  localparam int ST3n  = 37;  // exp_neg t^3 / 6
-  localparam int SDny  = 38;  // 1/y = y 2^q (denormalised, rounded);  exp_neg's polynomial
-  localparam int SE2n  = 39;  // exp_neg 2^(k/64) polynomial
-  localparam int SY2   = 40;  // series y^2;  exp(-y) = 2^f >> s (shift, no product)
-  localparam int SY3   = 41;  // series y^3;  Phi = PhiT(exp(-y)) -> phi_o
-  localparam int ST2   = 42;  // series y^2 / 6 (exact)
-  localparam int ST3   = 43;  // series y^3 / 24 (exact)
-  localparam int SG    = 44;  // g = series or (1 - exp(-y)) / y
-  localparam int SGam  = 45;  // Gamma = b Ts g -> gamma_o (G_0)
+  // Prologue steps (once per request; step p runs while pon_q[p]) and wheel steps (wheel i runs
+  // step s while on_q[s] and wh_q = i, i = 0..Wheels-1 in turn): the indices of
+  // hls/alloc/cycle_model.hpp kSetupPrologueSteps / kSetupWheelBodySteps, from the package.
+  localparam int PNv  = tva_cfg_pkg::SetupPVNormalise;
+  localparam int PMy1 = tva_cfg_pkg::SetupPVNewton1My;
+  localparam int PNy1 = tva_cfg_pkg::SetupPVNewton1Y;
+  localparam int PMy2 = tva_cfg_pkg::SetupPVNewton2My;
+  localparam int PNy2 = tva_cfg_pkg::SetupPVNewton2Y;
+  localparam int PDnv = tva_cfg_pkg::SetupPVDenormalise;
+  localparam int PDd  = tva_cfg_pkg::SetupPScaD;
+  localparam int PBts = tva_cfg_pkg::SetupPBts;
+  localparam int NP   = tva_cfg_pkg::SetupPrologueSteps;
+  localparam int SDfz  = tva_cfg_pkg::SetupWDfzKNormalise;
+  localparam int SMyk1 = tva_cfg_pkg::SetupWKNewton1My;
+  localparam int SNyk1 = tva_cfg_pkg::SetupWKNewton1Y;
+  localparam int SMyk2 = tva_cfg_pkg::SetupWKNewton2My;
+  localparam int SNyk2 = tva_cfg_pkg::SetupWKNewton2Y;
+  localparam int SDnk  = tva_cfg_pkg::SetupWKDenormalise;
+  localparam int SArg  = tva_cfg_pkg::SetupWArg;
+  localparam int SLin  = tva_cfg_pkg::SetupWLin;
+  localparam int SZs   = tva_cfg_pkg::SetupWEsZ;
+  localparam int STs   = tva_cfg_pkg::SetupWEsT;
+  localparam int ST2s  = tva_cfg_pkg::SetupWEsT2;
+  localparam int STss  = tva_cfg_pkg::SetupWEsT6;
+  localparam int ST3s  = tva_cfg_pkg::SetupWEsT3;
+  localparam int SCoef = tva_cfg_pkg::SetupWCoefEsPoly;
+  localparam int SE2s  = tva_cfg_pkg::SetupWEsRomPoly;
+  localparam int SEs   = tva_cfg_pkg::SetupWEsShiftMufz;
+  localparam int SH    = tva_cfg_pkg::SetupWH;
+  localparam int SCk   = tva_cfg_pkg::SetupWKxHNormalise;
+  localparam int SMyh1 = tva_cfg_pkg::SetupWHNewton1My;
+  localparam int SNyh1 = tva_cfg_pkg::SetupWHNewton1Y;
+  localparam int SMyh2 = tva_cfg_pkg::SetupWHNewton2My;
+  localparam int SNyh2 = tva_cfg_pkg::SetupWHNewton2Y;
+  localparam int SDnh  = tva_cfg_pkg::SetupWHDenormalise;
+  localparam int SKh   = tva_cfg_pkg::SetupWKappaH;
+  localparam int SSec  = tva_cfg_pkg::SetupWCkSecant;
+  localparam int SP    = tva_cfg_pkg::SetupWCoefCk;
+  localparam int SKl   = tva_cfg_pkg::SetupWKlim;
+  localparam int SGn   = tva_cfg_pkg::SetupWGain;
+  localparam int SY    = tva_cfg_pkg::SetupWY;
+  localparam int SZn   = tva_cfg_pkg::SetupWEnZYNormalise;
+  localparam int SMyy1 = tva_cfg_pkg::SetupWYNewton1My;
+  localparam int STn   = tva_cfg_pkg::SetupWEnT;
+  localparam int SNyy1 = tva_cfg_pkg::SetupWYNewton1Y;
+  localparam int ST2n  = tva_cfg_pkg::SetupWEnT2;
+  localparam int SMyy2 = tva_cfg_pkg::SetupWYNewton2My;
+  localparam int STsn  = tva_cfg_pkg::SetupWEnT6;
+  localparam int SNyy2 = tva_cfg_pkg::SetupWYNewton2Y;
+  localparam int ST3n  = tva_cfg_pkg::SetupWEnT3;
+  localparam int SDny  = tva_cfg_pkg::SetupWYDenormaliseEnPoly;
+  localparam int SE2n  = tva_cfg_pkg::SetupWEnRomPoly;
+  localparam int SY2   = tva_cfg_pkg::SetupWSerY2EnShift;
+  localparam int SY3   = tva_cfg_pkg::SetupWSerY3Phi;
+  localparam int ST2   = tva_cfg_pkg::SetupWSerY26;
+  localparam int ST3   = tva_cfg_pkg::SetupWSerY324;
+  localparam int SG    = tva_cfg_pkg::SetupWG;
+  // The response form after the wheel body (cycle_model.hpp SET-UP):
+  //   SGam               Gamma = b Ts g -> gamma_o (G_0)
   //   SGam + 1 + 2m      M_m = g G_m -> mc_o (m = 0..H-1)
   //   SGam + 2k          G_k = Phi G_{k-1} -> gm_o (k = 1..H-1)
   //   SX0 + 2j           X_{j+1} = Phi X_j -> xs_o (j = 0..H-1, X_0 = x0)
   //   SX0 + 2j + 1       g X_{j+1} into MzX_{j+1}'s exact sum (wheel 0 starts it, wheel
   //                      Wheels-1 rounds it -> mzx_o)
+  localparam int SGam  = tva_cfg_pkg::SetupWheelBodySteps;
   localparam int SX0   = SGam + 2 * Horizon;
   localparam int NW    = SX0 + 2 * Horizon;
   // done_o after the edge that ends wheel Wheels-1's last step (hls/alloc/cycle_model.hpp
@@ -296,9 +259,8 @@ module tva_setup #(
   localparam int LastEdge = 1 + NP + Wheels * NW;
   localparam int WIdxW = $clog2(Wheels);
 
-  if (NP != tva_cfg_pkg::SetupPrologueSteps || NW != tva_cfg_pkg::SetupWheelSteps
-      || LastEdge != tva_cfg_pkg::SetupCycles) begin : g_check_schedule
-    $error("tva_setup: step tables differ from hls/alloc/cycle_model.hpp (tva_cfg_pkg::SetupCycles)");
+  if (NW != tva_cfg_pkg::SetupWheelSteps || LastEdge != tva_cfg_pkg::SetupCycles) begin : g_check_schedule
+    $error("tva_setup: the response form differs from hls/alloc/cycle_model.hpp (tva_cfg_pkg::SetupCycles)");
   end
   if (GmW != GammaW || GmF != tva_cfg_pkg::GammaF || tva_cfg_pkg::GmS != tva_cfg_pkg::GammaS
       || MzXSumF != GainF + XAccF) begin : g_check_types
@@ -385,7 +347,7 @@ module tva_setup #(
   // other (zero- or sign-extended) and takes the low AW + BW bits of ep as its
   // exact product (the ac_fixed product: AW + BW bits, the fraction bits added), which its own
   // narrowing (tva_fx_quant or the unit's rounding) turns into its register's type.
-  localparam int LimbW = 18;                  // one Stratix III 18x18 multiplier operand
+  localparam int LimbW = tva_cfg_pkg::LimbW;  // one Stratix III 18x18 multiplier operand
   localparam int EaW = 2 * LimbW;             // widest A operand: 36 (mu Fz of the secant, unsigned)
   localparam int EbW = 3 * LimbW;             // widest B operand: 53 (coef Ck, unsigned)
   localparam int EpW = EaW + EbW;
@@ -456,7 +418,7 @@ module tva_setup #(
 
   // ---------------------------------------------------------------- reciprocal (1/V, 1/h, 1/y)
   // fxm::recip on the engine: an input left-aligned in RecCoreW bits (the widest of V, h, y)
-  // gives that format's q and mantissa reciprocal (as tva_fx_recip_core); the normalising step
+  // gives that format's q and mantissa reciprocal (one core for every format); the normalising step
   // writes m, {x == 0, q} and the seed y0; each Newton step is two engine steps (m y into
   // RecipCorr, AC_RND / AC_SAT, corr = 2 - m y clamped at 0; y corr into RecipNr, AC_RND /
   // AC_SAT); a denormalising step per format (below) reads y and q.
@@ -525,7 +487,7 @@ module tva_setup #(
   // Denormalisation (PDnv, SDnh, SDny): 1/x = y 2^(F-p) = (y << q) 2^-(NrF + I - 1); the engine
   // forms y << q exactly as y x 2^q (q < the format's width, so it fits NrW + InW - 1 bits), and
   // the format's narrowing rounds it (AC_RND) into Out and clamps it (AC_SAT); x = 0 -> all ones
-  // (as tva_fx_recip_denorm).
+  // (as fxm::recip).
   logic                rec_zero;
   logic [RecCoreW-1:0] rec_pow;  // 2^q
   assign rec_zero = rqz_q[RecQzW-1];
@@ -571,12 +533,12 @@ module tva_setup #(
   // the right shift s = -m, zero when s > PhiWideF + 1); exp2_frac's four products follow (t,
   // t^2, t/6, t^3/6 with the polynomial, ROM x polynomial; each the C++ type's AC_RND + wrap),
   // then a step without product shifts, rounds and clamps 2^f into the unit's Out.
-  // exp_small's first step: as tva_fx_exp_small stage 1
+  // exp_small's first step (fxm::exp_small: z = x log2 e)
   localparam int ZIs  = tva_cfg_pkg::ExpSmallZI;
   localparam int ZWs  = ZIs + ZF;
   localparam int PWs  = ExpArgW + LeW + 1;
   localparam int DZs  = tva_cfg_pkg::ExpArgF + LeF - ZF;
-  // exp_neg's first step: as tva_fx_exp_neg stage 1 (input YT)
+  // exp_neg's first step (fxm::exp_neg: -z = -y log2 e, input YT)
   localparam int ZIn  = ((YW - YF) > 0 ? (YW - YF) : 0) + tva_cfg_pkg::ExpNegZGuard;
   localparam int ZWn  = ZIn + ZF;
   localparam int PWn  = YW + LeW;

@@ -359,14 +359,14 @@ module tva_eval_cost (
   localparam int JbW = tva_cfg_pkg::WTermRW + 1 + TermW, JbF = tva_cfg_pkg::WTermRF + TermF;
   // lane A: 18 b constants by se2, su2 or a term (all unsigned values: the terms are sums of
   // squares); lane B: by sdu2 or sd2
-  localparam int WW = 18;
+  localparam int WW = tva_cfg_pkg::LimbW;
   localparam int AbW0 = (SumErr2W > SumU2W) ? SumErr2W : SumU2W;
   localparam int AbW = (AbW0 > TermW) ? AbW0 : TermW;
   localparam int BbW = (SumSlip2W > SumDu2W) ? SumSlip2W : SumDu2W;
   if (tva_cfg_pkg::WTrackW > WW || tva_cfg_pkg::WEnergyW > WW || tva_cfg_pkg::WRateW > WW
       || tva_cfg_pkg::WSlipW > WW || tva_cfg_pkg::WTermFW > WW || tva_cfg_pkg::WTermRW > WW
       || JfW > WW + AbW || JbW > WW + AbW) begin : g_bad_weights
-    $error("tva_eval_cost: the weights must fit one 18-bit limb, their products lane A");
+    $error("tva_eval_cost: the weights must fit one limb (LimbW bits), their products lane A");
   end
   logic [WW-1:0] la_k, lb_k;
   logic [AbW-1:0] la_b;

@@ -22,6 +22,7 @@ using tva::rtl::bits_of;
 using tva::rtl::set_bits;
 using C = tva::hls::FxConfig;
 
+constexpr int kLimbW = C::limb_width;
 constexpr int kDuW = C::TorqueT::width + 1;
 constexpr int kSW = C::SlipT::width;
 constexpr int kXW = C::XTermT::width;
@@ -60,7 +61,7 @@ std::vector<std::uint64_t> edges(int w) {
     e.push_back((~p) & mask(w));
     e.push_back((0 - p) & mask(w));
   }
-  for (int k = 0; k < w; k += 18) e.push_back((mask(18) << k) & mask(w));
+  for (int k = 0; k < w; k += kLimbW) e.push_back((mask(kLimbW) << k) & mask(w));
   return e;
 }
 
@@ -89,7 +90,7 @@ class Bench {
     m_.eval();
     auto sq = [&](std::uint64_t a, int w) {
       I128 v = sval(a, w);
-      if (wrong_reference) v = static_cast<I128>(a & mask(18));
+      if (wrong_reference) v = static_cast<I128>(a & mask(kLimbW));
       return pattern(v * v, 2 * w);
     };
     const I128 w = static_cast<I128>(in.w & mask(kWW));
