@@ -74,8 +74,8 @@ namespace tva::hls {
 inline constexpr int kMulLatency = 1;
 inline constexpr int kFinalCycles = 2;
 // DECISION: the set-up runs on one product engine, one product per clock, instead of a pipeline
-// with a multiplier per product (93.5 18x18 multipliers, 11,668 LUT6 in 37 cycles, measured
-// before the secant stiffness's seven steps, which would add to it): the
+// with a multiplier per product (93.5 18x18 multipliers, 11,668 LUT6 in 37 cycles without the
+// secant stiffness's seven steps, which would add to both): the
 // resource budget of target.hpp (core <= 20,000 LUT6, <= 64 multipliers) leaves the set-up 12
 // multipliers and 4,000 LUT6, and it runs once per solve, so it may take more clocks (237).
 // The steps are listed here (the RTL takes its step indices from them): the prologue once per

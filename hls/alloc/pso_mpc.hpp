@@ -11,8 +11,8 @@
 //                    of golden/alloc/torque_space.hpp,
 //   cost()         - the cost of golden/alloc/mpc_model.hpp (eqs. (15)-(24)), one plan every
 //                    FxConfig::eval_interval clocks in hardware (the evaluator's pipeline),
-//   move_particle(), init_position() - one particle's PSO move / random initial position (the
-//                    evaluator's first stages),
+//   move_particle(), init_position(), offset_position() - one particle's PSO move / random
+//                    initial position / pattern-search candidate (the evaluator's first stages),
 //   PsoMpcT::run() - the PSO exactly as the SPECIFICATION of golden/alloc/pso.hpp says.
 // All word lengths and constants come from config.hpp. Static arrays, constant loop bounds,
 // labelled loops, no heap, no recursion, no floating point; TVA_HLS_PRAGMA (types/hls_pragma.hpp)

@@ -1,5 +1,5 @@
 // tva_delay.sv - N-stage delay line of a W-bit datapath word (N = 0: a wire). Aligns
-// values with the outputs of pipelined units (set-up, evaluator). Datapath
+// values with the outputs of pipelined units (the evaluator, tva_pso_eval). Datapath
 // registers: not reset (rtl/README.md).
 `default_nettype none
 

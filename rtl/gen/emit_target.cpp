@@ -1,8 +1,9 @@
 // emit_target.cpp - the target device, clock, budget and schedule for the tools outside the RTL:
 // tva_target.tcl (sourced by the Quartus project script, the SDC files and the HLS directive
 // scripts: `array set tva [...]`-style globals `::tva(name)`) and tva_target.json (read by the
-// synthesis table, scripts/synth/). From hls/alloc/target.hpp and cycle_model.hpp; nothing there
-// is typed twice.
+// synthesis table, scripts/synth/, by scripts/readme_results.py and by the RTL hierarchy check,
+// tests/rtl/structure). From hls/alloc/target.hpp and cycle_model.hpp; nothing there is typed
+// twice.
 #include <sstream>
 #include <string>
 #include <utility>

@@ -36,8 +36,9 @@
 // fill_q counts the valid span bytes (0 .. SpanBytes), so clearing needs no clearing of the bytes.
 // Reset policy (rtl/README.md): fill_q, rem_q, the pulses and bad_count_o are reset; the span
 // bytes, seq_o and payload_o are datapath and are not.
-// Resources (Yosys 0.23, synth -lut 6, default PayloadBytes = 25): 479 flip-flops (span 232,
-// payload 200, seq 8, rem 16, bad_count 16, fill 5, pulses 2), 96 LUT6, 4 LUT levels.
+// Flip-flops at the default PayloadBytes = 25: 479 (span 232, payload 200, seq 8, rem 16,
+// bad_count 16, fill 5, pulses 2); LUT6 and logic depth: the synthesis table of
+// build/report/report.md (scripts/run.sh).
 `default_nettype none
 
 module tva_frame_rx #(

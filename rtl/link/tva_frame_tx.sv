@@ -23,8 +23,7 @@
 //
 // Reset policy (rtl/README.md): the state, the output register (valid and byte) and the payload
 // counter are reset; seq_q and crc_q are loaded at start and not reset.
-// Resources (Yosys 0.23, synth -lut 6, default PayloadBytes = 10): 40 flip-flops, 64 LUT6, 3 LUT
-// levels.
+// Resources: the synthesis table of build/report/report.md (scripts/run.sh).
 `default_nettype none
 
 module tva_frame_tx #(

@@ -48,9 +48,10 @@
 // Multipliers (Stratix III 18x18 multipliers; the DSP takes the sign per operand), per slice:
 // G u 2 x 2 (18 b unsigned x 18 b signed: pa and pb of the pair's two wheels), M u 2 x 2 (18x18
 // signed): 8; u^2 2: one each.
-// The squares through their magnitudes (tva_fx_square): du^2 2 (19 b) and d^2 2 (22 b) one each
-// plus shifted adds; SqA and SqB (30 b) three each. The weights (18 b package constants) by
-// the sums in 18-bit limbs (tva_mul_limbs): lane A four, lane B three. 27 in all.
+// The squares through their magnitudes (tva_fx_square): du^2 2 (19 b) one each plus shifted
+// adds; d^2 2 (SlipW = 23 b) 2.5 each (l^2, h l and, in 9x9 mode, h^2 of the 5-bit high limb);
+// SqA and SqB (30 b) three each. The weights (18 b package constants) by the sums in 18-bit limbs
+// (tva_mul_limbs): lane A four, lane B three. 30 in all.
 `default_nettype none
 
 module tva_eval_cost (

@@ -8,7 +8,8 @@
 //            x' = clamp(x + v', [lo, hi]) as PosT.  INIT modes: v' = 0, x' = lo + R r1 or x.
 //            PATTERN: v' = v (the offset), x' = clamp(xg + v, [lo, hi]) (the same adder and clamp).
 // Inputs are sampled at edge k; x_o / v_o hold the result after edge k + 1 (latency 2). Datapath
-// registers only (no reset). Modes: tva_cfg_pkg::EvalMode* (move, random init, given position).
+// registers only (no reset). Modes: tva_cfg_pkg::EvalMode* (move, random init, given position,
+// pattern).
 //
 // Multipliers: c1 r1 or R r1 (one 18 b x 16 b product: the constant chosen by the mode), c2 r2
 // (18 b x 16 b) and w v (18 b x 18 b) are products by package constants (one 18x18 multiplier

@@ -1,7 +1,7 @@
 // tva_pso_eval.sv - the pipelined particle evaluator of the PSO-MPC allocator: half a horizon
-// step of a particle per clock (a particle every EvalInterval = 2 Horizon clocks) through move or
-// initial position, repair and cost, bit for bit equal to move_particle / init_position,
-// repair_position and cost of hls/alloc/pso_mpc.hpp.
+// step of a particle per clock (a particle every EvalInterval = 2 Horizon clocks) through move,
+// initial or pattern-search position, repair and cost, bit for bit equal to move_particle /
+// init_position / offset_position, repair_position and cost of hls/alloc/pso_mpc.hpp.
 //
 // Use: drive a particle for EvalInterval consecutive clocks with in_valid_i = 1 and in_slice_i
 // = 0, 1, .., EvalInterval-1 (slice s = 2 j + h: half h of step j; step j has coordinates a_j b_j
@@ -28,7 +28,8 @@
 //                repaired step back (coordinates), delayed to line up with cost_o
 // Modes (in_mode_i): tva_cfg_pkg::EvalModeMove (x_i, v_i, xb_i = personal best, xg_i = global
 // best, words_i lane d at [EvalWordW d +: EvalWordW]), EvalModeInitRandom (x = lo + R (word >> 16),
-// v = 0; only the words are read), EvalModeInitGiven (x = x_i as given, e.g. a warm start, v = 0).
+// v = 0; only the words are read), EvalModeInitGiven (x = x_i as given, e.g. a warm start, v = 0),
+// EvalModePattern (x = xg_i + v_i clamped to the box, v_i = the pattern candidate's offsets).
 // The model inputs (gamma_i .. mzr_i, FxModelT of hls/alloc/pso_mpc.hpp; flat, wheel fastest:
 // gm_i element (k, i) = G_{k+1} at [(k*Wheels + i)*GmW], mc_i (m, i) = M_m at
 // [(m*Wheels + i)*MCoefW], xs_i (j, i) = X_{j+1} at [(j*Wheels + i)*XAccW], mzx_i j = MzX_{j+1} at

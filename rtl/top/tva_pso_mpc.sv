@@ -1,9 +1,10 @@
 // tva_pso_mpc.sv - the PSO-MPC torque allocator: one solve per request.
 //
-// Data flow: request ports -> tva_setup (per-solve model registers) -> tva_swarm (initial swarm
-// and Iterations moves of Particles particles, half a horizon step of a particle per clock
-// through the evaluator, random words from tva_rng_bank) -> four torque commands. Equal bit for
-// bit to the C simulation hls::PsoMpcT<FxConfig>::run() (hls/alloc/pso_mpc.hpp); state carried between solves: the nine
+// Data flow: request ports -> tva_setup (per-solve model registers) -> tva_swarm (initial swarm,
+// MoveIterations swarm moves and PatternIterations pattern-search iterations of Particles
+// particles, half a horizon step of a particle per clock through the evaluator, random words
+// from tva_rng_bank) -> four torque commands. Equal bit for bit to the C simulation
+// hls::PsoMpcT<FxConfig>::run() (hls/alloc/pso_mpc.hpp); state carried between solves: the nine
 // random lanes and the previous best plan (warm start), both forgotten by clear_i or reset
 // (PsoMpcT::reset()).
 //

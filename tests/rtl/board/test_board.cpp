@@ -55,7 +55,7 @@ TEST(RtlBoard, FullPedalOnIceOverTheLinkEqualsCsimAtEveryStep) {
 }
 
 TEST(RtlBoard, ClosedLoopOverTheLinkEqualsCsimAtEveryStep) {
-  // The first 1.5 s of the mu = 0.3 manoeuvre (150 steps; the whole run of both scenarios is in
+  // The first 1.5 s of the mu = 0.3 manoeuvre (150 steps; the whole run of every scenario is in
   // scripts/run.sh's report: "mpc_rtl" in report.json, "link" section).
   Scenario sc = scenario_by_name("dlc_mu0.3_60kmh");
   sc.duration = 1.5;

@@ -1,14 +1,15 @@
-// test_eval.cpp - tva_pso_eval (rtl/swarm) against move_particle / init_position,
-// repair_position and cost of hls/alloc/pso_mpc.hpp: every output of every particle bit for bit,
-// a particle every EvalInterval clocks (half a horizon step per clock), each compared exactly
-// EvalLatency - 1 edges after the edge that sampled its last slice (out_valid_o and next_valid_o
-// checked on every cycle, so the latency is exact).
+// test_eval.cpp - tva_pso_eval (rtl/swarm) against move_particle / init_position /
+// offset_position, repair_position and cost of hls/alloc/pso_mpc.hpp: every output of every
+// particle bit for bit, a particle every EvalInterval clocks (half a horizon step per clock),
+// each compared exactly EvalLatency - 1 edges after the edge that sampled its last slice
+// (out_valid_o and next_valid_o checked on every cycle, so the latency is exact).
 //
 // Models come from setup_model() of realistic requests and of edge-case requests (Tt at and
 // beyond +-4 Te_max, t_prev at and beyond its limits, huge Mz_ref, small mu, minimum speed,
 // extreme slips, zeros), and, for the saturation paths of the cost, synthetic models with every
 // field read by the cost (G, M, X, MzX, klim, ...) over its full type range, at its extremes and
-// just inside them (each saturating conversion of cost() is counted and must have acted). Particles: all three modes; positions, bests and velocities
+// just inside them (each saturating conversion of cost() is counted and must have acted).
+// Particles: all four modes (move, random, given, pattern); positions, bests and velocities
 // over the full type ranges, inside and near the box; lane words random and at their extremes.
 // On a mismatch the first differing field is printed with its stage, cycle, inputs and the C++
 // intermediate values (moved position, plan after the box clamp and after each repair pass).

@@ -1,7 +1,8 @@
 // The RTL allocator top (rtl/top/tva_pso_mpc) against the C simulation (hls::PsoMpc), bit for bit
 // and cycle by cycle: four torques and the status of every solve, the global best after every
-// iteration in order, and the cycle count of the C++ cycle model, over >= 10,000 requests
-// (closed-loop, realistic random, and edge cases), solved in sequences with warm starts carried.
+// iteration in order, and the cycle count of the C++ cycle model, over closed-loop, realistic
+// random and edge-case requests solved in sequences with warm starts carried; and the RTL top in
+// the plant loop, equal to the C simulation at every step.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -100,7 +101,7 @@ TEST(RtlTop, EqualsCsimOnFourThousandRequests) {
   EXPECT_GE(n.solves, 4000u);
 }
 
-// Both scenarios with the RTL top in the plant loop (called directly): its torques equal the C
+// Every scenario with the RTL top in the plant loop (called directly): its torques equal the C
 // simulation's at every step, and every solve takes the cycle model's count.
 TEST(RtlTop, ClosedLoopEqualsCsimAtEveryStep) {
   std::vector<Scenario> scs = standard_scenarios();
