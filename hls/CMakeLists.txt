@@ -1,9 +1,13 @@
-# hls/: the synthesizable C++ allocator. Parts, in build order:
+# hls/: the synthesizable C++ allocator. Parts, in build order (each includes only golden/,
+# itself and the parts listed before it; tests/structure checks this):
 #   types/  - bit-accurate ac_int / ac_fixed (tva_hls_types, header-only)
 #   rng/    - cycle-accurate xoshiro128++ lanes of the PSO (tva_hls_rng), tva_rng_stream
-#   alloc/  - the fixed-point PSO-MPC allocator, its cycle model and mpc_csim (tva_hls_alloc)
-# Later parts (random-number generator, fixed-point arithmetic, PSO-MPC top function) are added
-# below the "further hls parts" marker, each as its own target linking tva_hls_types.
+#   alloc/  - the fixed-point PSO-MPC allocator, its cycle model, the target device and mpc_csim
+#             (tva_hls_alloc)
+#   uart/   - the link UART's cycle-accurate models (tva_hls_uart, header-only; types/ only)
+#   link/   - the serial protocol, CRC, payload packing, framing and frame codec models
+#             (tva_hls_link)
+# directives/ holds the Catapult scripts (no build target).
 
 # Path to a folder holding the real hlslibs ac_types headers (ac_int.h, ac_fixed.h). Empty (the
 # default): the project's own clean-room implementation in hls/types is used.
@@ -23,12 +27,8 @@ if(TVA_AC_TYPES_DIR)
   message(STATUS "hls: using ac_types headers from ${TVA_AC_TYPES_DIR}")
 endif()
 
-# ---- further hls parts (add_subdirectory(...) of later hls/ folders) go here ----
 add_subdirectory(rng)
 add_subdirectory(alloc)
 # The serial link: UART models (uart/), protocol, codec and host framing (link/).
-foreach(_part uart link)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
-    add_subdirectory(${_part})
-  endif()
-endforeach()
+add_subdirectory(uart)
+add_subdirectory(link)

@@ -158,7 +158,5 @@ endfunction()
 # ---- parts (each folder's CMakeLists.txt calls tva_rtl_unit for its unit tops and exports its
 # source list as TVA_RTL_<PART>_SOURCES, CACHE INTERNAL, submodules first)
 foreach(_part rng arith setup swarm top uart link board)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
-    add_subdirectory(${_part})
-  endif()
+  add_subdirectory(${_part})
 endforeach()

@@ -42,10 +42,10 @@ target_compile_definitions(tva_report PRIVATE
 endif()
 
 # link/: the virtual RS232 line, the pty bridge and the serial port (tva_tb_link).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/link/CMakeLists.txt)
-  add_subdirectory(link)
-endif()
+add_subdirectory(link)
 
-if(TVA_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+# bench/: the benchmarks and measurement programs (tva_bench_alloc, tva_wordlength_sweep,
+# tva_uart_margin, ...), built with the other programs.
+if(TVA_BUILD_TOOLS)
   add_subdirectory(bench)
 endif()

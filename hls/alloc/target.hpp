@@ -15,14 +15,14 @@
 
 #include <string_view>
 
-#include "link/protocol.hpp"
-
 namespace tva::hls::target {
 
 inline constexpr std::string_view kFamily = "Stratix III";
 inline constexpr std::string_view kDevice = "EP3SL150F1152C2";
 inline constexpr std::string_view kQuartusVersion = "13.1";
-inline constexpr long long kClockHz = link::kBoardClockHz;  // the board clock, 50 MHz
+// The board clock (the paper's 50 MHz): the design's clock and the UART's time base
+// (hls/link/protocol.hpp kBoardClockHz).
+inline constexpr long long kClockHz = 50'000'000;
 
 inline constexpr long long kAlms = 56'800;
 inline constexpr long long kAluts = 2 * kAlms;

@@ -4,4 +4,5 @@
 # to hls/. README.md documents the byte layout for users.
 add_library(tva_hls_link STATIC wire.cpp response.cpp frame.cpp)
 target_include_directories(tva_hls_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(tva_hls_link PUBLIC tva_hls_alloc PRIVATE tva_warnings)
+# The UART's character format and setting range (uart/uart_format.hpp) are named in protocol.hpp.
+target_link_libraries(tva_hls_link PUBLIC tva_hls_alloc tva_hls_uart PRIVATE tva_warnings)

@@ -1,7 +1,10 @@
 // protocol.hpp - THE serial protocol between the plant (host) and the allocator (FPGA board):
 // framing, field layout and scaling, status codes, UART timing. Every other link part (the RTL
 // UART and codec, their C++ models, the host codec, the line model, the package generator) takes
-// its sizes from here; README.md ("Serial protocol") documents the same layout for users.
+// its sizes from here; README.md ("Serial protocol") documents the same layout for users. The
+// UART's own numbers (character format, width and minimum of its clocks-per-bit setting) are
+// defined by the UART (hls/uart/uart_format.hpp) and named here; the board clock comes from the
+// target (hls/alloc/target.hpp).
 //
 // Line: UART 8N1 (one start bit, eight data bits LSB first, one stop bit, no parity), idle high.
 //
@@ -65,6 +68,8 @@
 #include <cstdint>
 
 #include "alloc/config.hpp"
+#include "alloc/target.hpp"
+#include "uart/uart_format.hpp"
 
 namespace tva::hls::link {
 
@@ -126,8 +131,8 @@ inline constexpr int kBytesDuringSolve = kHeaderBytes + kStatusBytes;
 static_assert(kAllocStatusBits <= kReplyShift);
 
 // ---------------------------------------------------------------- UART timing (board: 50 MHz)
-inline constexpr long long kBoardClockHz = 50'000'000;
-inline constexpr int kBitsPerChar = 10;  // 8N1
+inline constexpr long long kBoardClockHz = target::kClockHz;
+inline constexpr int kBitsPerChar = uart::kCharBits;  // 8N1
 // Clocks per bit, rounded to nearest: 434 at 115,200 baud (+0.01 %), 54 at 921,600 (+0.47 %).
 constexpr int clocks_per_bit(long long baud) {
   return static_cast<int>((kBoardClockHz + baud / 2) / baud);
@@ -146,10 +151,10 @@ inline constexpr int kClocksPerBitBringUp = clocks_per_bit(kBaudBringUp);
 inline constexpr long long kBaudMax = 6'250'000;
 inline constexpr int kClocksPerBitMax = clocks_per_bit(kBaudMax);
 static_assert(kClocksPerBitSlow == 434 && kClocksPerBitFast == 54 && kClocksPerBitBringUp == 17);
-// Width of a clocks-per-bit setting on the UART's ports (up to 65,535: 763 baud at 50 MHz).
-inline constexpr int kClocksPerBitWidth = 16;
-// Smallest setting the UART supports (mid-bit majority vote of three samples needs room).
-inline constexpr int kMinClocksPerBit = 8;
+// Width of a clocks-per-bit setting on the UART's ports (up to 65,535: 763 baud at 50 MHz) and
+// the smallest setting the UART supports.
+inline constexpr int kClocksPerBitWidth = uart::kClocksPerBitWidth;
+inline constexpr int kMinClocksPerBit = uart::kMinClocksPerBit;
 static_assert(kClocksPerBitMax == kMinClocksPerBit);
 
 // ---------------------------------------------------------------- header byte positions

@@ -1,11 +1,11 @@
 // uart_common.hpp - character format, register types and the receiver's sample points of the
 // link UART (8N1), shared by the cycle-accurate models uart_rx.hpp and uart_tx.hpp.
 //
-// Every number comes from hls/link/protocol.hpp (bits per character, width and minimum of the
+// Every number comes from uart_format.hpp (bits per character, width and minimum of the
 // clocks-per-bit setting); the RTL (rtl/uart) takes the same numbers from tva_cfg_pkg, which is
-// generated from that header. The two design decisions made here (sample spacing, break
-// threshold) are written once in each language and checked against each other cycle by cycle by
-// tests/rtl/uart.
+// generated from them (through hls/link/protocol.hpp). The two design decisions made here
+// (sample spacing, break threshold) are written once in each language and checked against each
+// other cycle by cycle by tests/rtl/uart.
 #ifndef TVA_HLS_UART_UART_COMMON_HPP
 #define TVA_HLS_UART_UART_COMMON_HPP
 
@@ -13,16 +13,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "link/protocol.hpp"
 #include "types/fixed.hpp"
+#include "uart/uart_format.hpp"
 
 namespace tva::hls::uart {
 
 // ---------------------------------------------------------------- character format (8N1)
-inline constexpr int kDataBits = 8;
-inline constexpr int kCharBits = link::kBitsPerChar;  // start + data + stop
-inline constexpr int kStopBit = kCharBits - 1;        // bit index of the stop bit (start = 0)
-static_assert(kCharBits == 1 + kDataBits + 1, "8N1: one start, eight data and one stop bit");
+inline constexpr int kStopBit = kCharBits - 1;  // bit index of the stop bit (start = 0)
 
 // DECISION (break threshold): a break is the line held low for kBreakBits bit times. One bit
 // more than a character, so that a character of zeros with a low stop bit (a plain framing
@@ -32,7 +29,7 @@ inline constexpr int kBreakBits = kCharBits + 1;
 inline constexpr int kIdleBits = kCharBits;
 
 // ---------------------------------------------------------------- register types
-inline constexpr int kCountWidth = link::kClocksPerBitWidth;
+inline constexpr int kCountWidth = kClocksPerBitWidth;
 using ClocksPerBit = ac_int<kCountWidth, false>;  // the clks_per_bit_i port
 using BitCount = ac_int<kCountWidth, false>;      // cycle within a bit, 0 .. clks_per_bit - 1
 // Bit index within a character (0 .. kStopBit) and run length in bit times (0 .. kBreakBits).
@@ -44,9 +41,9 @@ using Byte = ac_int<kDataBits, false>;
 // Host-side check of a clocks-per-bit setting (the RTL takes any value on its port; below
 // kMinClocksPerBit the three sample points of a bit are not distinct).
 inline int checked_clocks_per_bit(int clks_per_bit) {
-  if (clks_per_bit < link::kMinClocksPerBit || clks_per_bit >= (1 << kCountWidth)) {
+  if (clks_per_bit < kMinClocksPerBit || clks_per_bit >= (1 << kCountWidth)) {
     throw std::invalid_argument("uart: clocks per bit must be in [" +
-                                std::to_string(link::kMinClocksPerBit) + ", " +
+                                std::to_string(kMinClocksPerBit) + ", " +
                                 std::to_string((1 << kCountWidth) - 1) + "], got " +
                                 std::to_string(clks_per_bit));
   }
@@ -59,7 +56,7 @@ inline int checked_clocks_per_bit(int clks_per_bit) {
 // middle quarter of the bit; the vote is their majority. At +-3 % baud mismatch all three
 // samples of the stop bit stay inside it (offsets 9.375 T .. 9.625 T against a stop bit at
 // 9.27 T .. 10.3 T at +3 % and 8.73 T .. 9.7 T at -3 %); back-to-back characters are received
-// from -4.8 % to +5.5 % (tools/tva_uart_margin). A glitch shorter than half a bit (< T / 2
+// from -4.8 % to +5.5 % (tb/bench/tva_uart_margin). A glitch shorter than half a bit (< T / 2
 // cycles) ends before `mid`, so the start bit's vote is 1.
 // The policy is a template argument of the receiver so that a test can build a variant with
 // other sample points (tests/hls_uart, tests/rtl/uart: a receiver sampling at the bit's start

@@ -12,6 +12,10 @@ target_link_libraries(tva_alloc_quality PRIVATE tva_alloc tva_warnings)
 add_executable(tva_wordlength_sweep tva_wordlength_sweep.cpp ../apps/cli.cpp)
 target_link_libraries(tva_wordlength_sweep PRIVATE tva_hls_alloc tva_tb tva_warnings)
 
+# Baud-mismatch margin of the UART receiver model (a long run, not a test): hls/uart/README.md.
+add_executable(tva_uart_margin tva_uart_margin.cpp)
+target_link_libraries(tva_uart_margin PRIVATE tva_hls_uart tva_hls_link tva_tb_uart_line tva_warnings)
+
 # RTL cycles per solve against the model and the paper, Verilator speed (when the RTL is built).
 if(TARGET tva_tb_rtl)
   add_executable(tva_bench_rtl tva_bench_rtl.cpp ../apps/cli.cpp)

@@ -29,15 +29,15 @@
 #include "uart/uart_common.hpp"
 #include "uart/uart_rx.hpp"
 #include "uart/uart_tx.hpp"
-#include "uart/line_model.hpp"
+#include "uart_line.hpp"
 
 namespace tva::test::uart {
 
 namespace hu = tva::hls::uart;
-using hu::sim::LineMix;
-using hu::sim::LineStats;
-using hu::sim::RandomLine;
-using hu::sim::UartLine;
+using tva::link::sim::LineMix;
+using tva::link::sim::LineStats;
+using tva::link::sim::RandomLine;
+using tva::link::sim::UartLine;
 using hu::RxIn;
 using hu::RxOut;
 using hu::TxIn;

@@ -1,7 +1,5 @@
 # rtl tests (label "rtl"): each RTL part against its C++ model, bit for bit and cycle by cycle.
 # One folder per rtl/ part; the verilated libraries come from rtl/<part>/CMakeLists.txt.
 foreach(_part rng arith setup swarm top uart link board)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
-    add_subdirectory(${_part})
-  endif()
+  add_subdirectory(${_part})
 endforeach()

@@ -2,7 +2,7 @@
 # output after every edge, plus the functional scenarios of tests/hls_uart on the RTL (README.md).
 foreach(_t rx tx)
   tva_add_test(test_rtl_uart_${_t} SOURCES test_rtl_uart_${_t}.cpp
-    LIBS tva_rtl_uart_rx tva_rtl_uart_tx tva_hls_uart LABELS rtl)
+    LIBS tva_rtl_uart_rx tva_rtl_uart_tx tva_hls_uart tva_hls_link tva_tb_uart_line LABELS rtl)
   target_include_directories(test_rtl_uart_${_t} PRIVATE ${CMAKE_SOURCE_DIR}/tb/rtl
                              ${CMAKE_SOURCE_DIR}/tests/hls_uart)
 endforeach()

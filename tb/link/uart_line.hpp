@@ -1,14 +1,15 @@
-// line_model.hpp - a serial line for the UART benches and tools, called once per clock edge (in
+// uart_line.hpp - a serial line for the UART benches and tools, called once per clock edge (in
 // the manner of wbuart32's uartsim): a queue of line levels with real-valued end times, so that a
 // sender whose bit time is not a whole number of clocks (baud mismatch, e.g. 54 * 1.03 = 55.62
 // cycles) is modelled without drift. The level for edge c is the level of the segment holding
 // time c. RandomLine draws an endless line of characters, gaps, glitches, noise, framing errors
 // and breaks.
 //
-// Host-side bench code, NOT part of the design: it allocates and uses floating point freely.
-// Used by tests/hls_uart, tests/rtl/uart and tools/tva_uart_margin.
-#ifndef TVA_HLS_UART_LINE_MODEL_HPP
-#define TVA_HLS_UART_LINE_MODEL_HPP
+// Bench code, not design: it allocates and uses floating point freely. Header-only (target
+// tva_tb_uart_line); used by tests/hls_uart, tests/rtl/uart and tb/bench/tva_uart_margin. The
+// character format is the UART's (hls/uart/uart_format.hpp).
+#ifndef TVA_TB_LINK_UART_LINE_HPP
+#define TVA_TB_LINK_UART_LINE_HPP
 
 #include <algorithm>
 #include <cstdint>
@@ -19,7 +20,11 @@
 
 #include "uart/uart_common.hpp"
 
-namespace tva::hls::uart::sim {
+namespace tva::link::sim {
+
+using hls::uart::kCharBits;
+using hls::uart::kDataBits;
+using hls::uart::kStopBit;
 
 class UartLine {
  public:
@@ -162,6 +167,6 @@ class RandomLine {
   LineStats stats_;
 };
 
-}  // namespace tva::hls::uart::sim
+}  // namespace tva::link::sim
 
-#endif  // TVA_HLS_UART_LINE_MODEL_HPP
+#endif  // TVA_TB_LINK_UART_LINE_HPP

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "link/protocol.hpp"
-#include "uart/line_model.hpp"
 #include "uart/uart_rx.hpp"
+#include "uart_line.hpp"
 
 namespace {
 
@@ -100,7 +100,7 @@ Options parse(int argc, char** argv) {
 bool clean(int t, double m, int chars, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  hu::sim::UartLine line(t * (1 + m), u(rng) * t);
+  tva::link::sim::UartLine line(t * (1 + m), u(rng) * t);
   line.put_idle_bits(2);
   std::vector<std::uint8_t> sent;
   for (int k = 0; k < chars; ++k) {
