@@ -1,7 +1,7 @@
 // protocol.hpp - THE serial protocol between the plant (host) and the allocator (FPGA board):
 // framing, field layout and scaling, status codes, UART timing. Every other link part (the RTL
 // UART and codec, their C++ models, the host codec, the line model, the package generator) takes
-// its sizes from here; README.md ("Serial protocol") documents the same layout for users. The
+// its sizes from here; hls/link/README.md documents the same layout for users. The
 // UART's own numbers (character format, width and minimum of its clocks-per-bit setting) are
 // defined by the UART (hls/uart/uart_format.hpp) and named here; the board clock comes from the
 // target (hls/alloc/target.hpp).
@@ -11,7 +11,7 @@
 // Frame (both directions), bytes in line order:
 //   0        SOF    0xA5
 //   1        SEQ    sequence number, chosen by the host; the response echoes its request's
-//   2        LEN    payload length in bytes (request 25, response 10)
+//   2        LEN    payload length in bytes (request 25, long request 34, response 10)
 //   3..      PAYLOAD
 //   last 2   CRC    CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final XOR)
 //                   over SEQ, LEN and PAYLOAD; high byte first
