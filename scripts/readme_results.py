@@ -151,7 +151,8 @@ def figures(rep, target):
                      f"max {pct(q['pso_gap_max_pct'])} |"))
     st = rep.get("solve_time_us")
     if st:
-        parts = [f"{k} {st['solve.' + k]:.3g} us" for k in ("none", "sca", "mpc_golden", "mpc_exact", "mpc_csim")
+        us = lambda x: f"{x:,.0f} us" if x >= 100 else f"{x:.3g} us"
+        parts = [f"{k} {us(st['solve.' + k])}" for k in ("none", "sca", "mpc_golden", "mpc_exact", "mpc_csim")
                  if "solve." + k in st]
         rows.append(("solve time", f"| CPU time per solve on this machine ({st.get('machine', '')}; "
                      f"`tva_bench_alloc`, varies with the load) | {', '.join(parts)} |"))
