@@ -19,7 +19,7 @@
 # adds report.json "ac_types": both implementations' results compared, and their C-simulation
 # speed side by side. A complete default or --full run rewrites README.md's results block from
 # the report (scripts/readme_results.py); a run that leaves a part out does not touch it.
-# --quick: a first look in about 2 minutes after the build: every scenario with none, sca,
+# --quick: a first look in about 1.5 minutes after the build: every scenario with none, sca,
 # mpc_golden and mpc_csim, the RTL top in the loop, a 600-request sample of the PSO's gap, the
 # report and its plots; no exact optimum, serial link, benchmarks, synthesis or campaigns.
 #   scripts/run.sh [--help] [--full | --quick] [extra arguments passed to tva_report]
