@@ -43,14 +43,9 @@ ALLOCATORS = ("none", "sca", "mpc_golden", "mpc_exact", "mpc_csim")
 TWINS = ("mpc_rtl_core", "mpc_rtl")  # shown on mpc_csim's row when every figure is equal
 
 
-def g4(x):
-    """Four significant digits, exponent written as e5 / e-3."""
-    s = f"{x:.4g}"
-    return re.sub(r"e([+-])0*(\d)", lambda m: "e" + ("-" if m.group(1) == "-" else "") + m.group(2), s)
-
-
-def g3(x):
-    return re.sub(r"e([+-])0*(\d)", lambda m: "e" + ("-" if m.group(1) == "-" else "") + m.group(2), f"{x:.3g}")
+def sig(x, n):
+    """n significant digits, exponent written as e5 / e-3."""
+    return re.sub(r"e([+-])0*(\d)", lambda m: "e" + ("-" if m.group(1) == "-" else "") + m.group(2), f"{x:.{n}g}")
 
 
 def n0(x):
@@ -64,6 +59,10 @@ def pct(x):
     return f"{x:.{max(0, 1 - math.floor(math.log10(abs(x))))}f} %"
 
 
+def gaps(median, p99, worst):
+    return f"median {pct(median)}, p99 {pct(p99)}, max {pct(worst)}"
+
+
 def completed(a):
     if a.get("completed"):
         return "yes"
@@ -73,8 +72,8 @@ def completed(a):
 
 def scenario_row_cells(a, critical):
     cells = [completed(a), "yes" if a.get("yaw_stable") else "no",
-             g4(a["J1e"]), g4(a["J2e"]), g4(a["J3e"]),
-             f"{a['max_abs_beta_deg']:.2f} deg", g3(a["max_abs_kappa"])]
+             sig(a["J1e"], 4), sig(a["J2e"], 4), sig(a["J3e"], 4),
+             f"{a['max_abs_beta_deg']:.2f} deg", sig(a["max_abs_kappa"], 3)]
     if critical:
         cells += [f"{a['spin_time_max_s']:.2f}", str(a["slip_penalty_active_steps"]),
                   str(a["demand_beyond_road_steps"])]
@@ -147,8 +146,7 @@ def figures(rep, target):
     q = rep.get("allocator_quality")
     if q:
         rows.append(("PSO gap", f"| PSO against the exact optimum ({n0(q['instances'])} closed-loop requests) | "
-                     f"median {pct(q['pso_gap_median_pct'])}, p99 {pct(q['pso_gap_p99_pct'])}, "
-                     f"max {pct(q['pso_gap_max_pct'])} |"))
+                     f"{gaps(q['pso_gap_median_pct'], q['pso_gap_p99_pct'], q['pso_gap_max_pct'])} |"))
     st = rep.get("solve_time_us")
     if st:
         us = lambda x: f"{x:,.0f} us" if x >= 100 else f"{x:.3g} us"
@@ -165,8 +163,7 @@ def figures(rep, target):
     fx = rep.get("fixed_point")
     if fx:
         rows.append(("fixed-point gap", f"| fixed point against the golden PSO ({n0(fx['instances'])} requests) | "
-                     f"median {pct(fx['cost_gap_vs_golden_median_pct'])}, p99 "
-                     f"{pct(fx['cost_gap_vs_golden_p99_pct'])}, max {pct(fx['cost_gap_vs_golden_max_pct'])} |"))
+                     f"{gaps(fx['cost_gap_vs_golden_median_pct'], fx['cost_gap_vs_golden_p99_pct'], fx['cost_gap_vs_golden_max_pct'])} |"))
     return rows
 
 

@@ -39,10 +39,13 @@ tva_build "$ROOT/build"
 OUT="$ROOT/build/report"
 GEN="$ROOT/build/rtl/generated"
 mkdir -p "$OUT"
-if [ "$QUICK" = 1 ]; then
-  "$ROOT/build/tb/tva_report" --out "$OUT" --no-exact --no-link --quality-instances 600 "$@"
+plots() {
   /usr/bin/python3 "$ROOT/scripts/plot_report.py" --report "$OUT"
   /usr/bin/python3 "$ROOT/scripts/plot_compare.py" --report "$OUT"
+}
+if [ "$QUICK" = 1 ]; then
+  "$ROOT/build/tb/tva_report" --out "$OUT" --no-exact --no-link --quality-instances 600 "$@"
+  plots
   echo "report (quick: README.md's results block left as it is): $OUT/report.md"
   exit 0
 fi
@@ -99,8 +102,7 @@ if [ -n "${TVA_QUARTUS_PROJECT:-}" ]; then
 fi
 /usr/bin/python3 "$ROOT/scripts/synth/merge_synth.py" "${MERGE_ARGS[@]}"
 [ "${TVA_SYNTH:-1}" = 0 ] || /usr/bin/python3 "$ROOT/scripts/synth/merge_design_space.py" "${SPACE_ARGS[@]}"
-/usr/bin/python3 "$ROOT/scripts/plot_report.py" --report "$OUT"
-/usr/bin/python3 "$ROOT/scripts/plot_compare.py" --report "$OUT"
+plots
 if [ "${TVA_SWEEP:-1}" != 0 ]; then
   mapfile -t FILES < <(results bench/tva_wordlength_sweep)
   /usr/bin/python3 "$ROOT/tb/bench/merge_sweep_runs.py" --program "$ROOT/build/tb/bench/tva_wordlength_sweep" \

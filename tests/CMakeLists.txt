@@ -11,6 +11,10 @@ function(tva_add_test name)
   set_property(DIRECTORY APPEND PROPERTY LABELS ${T_LABELS})
 endfunction()
 
+# Debian's Python (/usr/bin/python3: the one that sees python3-matplotlib and python3-serial, see
+# scripts/setup.sh), found once for every script check below.
+find_program(TVA_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(alloc)

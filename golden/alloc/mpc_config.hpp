@@ -83,9 +83,9 @@ struct MpcConfig {
 // mpc_golden there (G = 4): 16 x (1 + 34 + 30) 746,526 (chosen); 8 x (1 + 34 + 30) 758,355;
 // 8 x (1 + 22 + 20) 836,019; 8 x (1 + 16 + 14) 1,040,700; 16 x (1 + 12 + 10) 1,043,550: below
 // about 1,000 evaluations mpc_golden loses J3e to sca (tests/tb LowFriction.MpcGoldenBeatsScaOnAllThreeIndices).
-// The cost gap to the exact optimum, p99 over mpc_golden's 1,500 closed-loop requests of
-// dlc_mu0.3_60kmh | of the critical dlc_mu0.3_60kmh_traction: 16 x (1 + 34 + 30) 0.0013 % |
-// 0.0009 % (G = 0: 0.0015 % | 0.0009 %); 8 x (1 + 22 + 20) 0.052 % | 0.047 %. A solve of 1,040
+// The cost gap to the exact optimum of each swarm (p99 over mpc_golden's closed-loop requests of
+// dlc_mu0.3_60kmh and of the critical dlc_mu0.3_60kmh_traction, with G = 4 and G = 0) is in
+// README.md's design-space block (report.json "design_space"). A solve of 1,040
 // evaluations at 6 clocks each (hls/alloc/config.hpp eval_interval) is 6,240 clocks of
 // evaluator: README.md's DECISION on the cycles. report.json "design_space" gives the current
 // figures with the Yosys resources of each point; the step halves 9 times, from 48 Nm to

@@ -6,8 +6,7 @@ if(NOT TARGET tva_sim)
   message(STATUS "tests/campaign: no tva_sim in this configuration; the campaign tests are left out")
   return()
 endif()
-find_program(TVA_CAMPAIGN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT TVA_CAMPAIGN_PYTHON)
+if(NOT TVA_PYTHON3)
   message(STATUS "tests/campaign: /usr/bin/python3 not found; the campaign tests are left out")
   return()
 endif()
@@ -22,7 +21,7 @@ foreach(_mode local slurm)
     set(_extra "$<$<AND:$<TARGET_EXISTS:tva_link_faults>,$<TARGET_EXISTS:tva_wordlength_sweep>>:--main-job>")
   endif()
   add_test(NAME campaign_${_mode}
-    COMMAND ${TVA_CAMPAIGN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
+    COMMAND ${TVA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
             --build ${CMAKE_BINARY_DIR} --mode ${_mode} ${_extra})
   set_tests_properties(campaign_${_mode} PROPERTIES LABELS ${_label} TIMEOUT 300)
 endforeach()

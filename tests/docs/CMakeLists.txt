@@ -7,8 +7,7 @@
 if(NOT TARGET tva_report)
   return()
 endif()
-find_program(TVA_DOCS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT TVA_DOCS_PYTHON)
+if(NOT TVA_PYTHON3)
   message(FATAL_ERROR "tests/docs: /usr/bin/python3 not found (scripts/setup.sh installs it)")
 endif()
 set(_args --repo ${CMAKE_SOURCE_DIR} --report-program $<TARGET_FILE:tva_report>
@@ -16,5 +15,5 @@ set(_args --repo ${CMAKE_SOURCE_DIR} --report-program $<TARGET_FILE:tva_report>
 if(TVA_BUILD_RTL AND TVA_YOSYS_EXE)
   list(APPEND _args --gen ${TVA_RTL_GEN_DIR})
 endif()
-add_test(NAME readme_results COMMAND ${TVA_DOCS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_results.py ${_args})
+add_test(NAME readme_results COMMAND ${TVA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_results.py ${_args})
 set_tests_properties(readme_results PROPERTIES LABELS docs TIMEOUT 900)

@@ -3,8 +3,7 @@
 # check_plots.py), and on broken inputs that must fail with a clear message. Debian's Python only
 # (/usr/bin/python3, where python3-matplotlib is installed); without matplotlib the entries are
 # reported as skipped (exit status 77).
-find_program(TVA_PLOTS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT TVA_PLOTS_PYTHON)
+if(NOT TVA_PYTHON3)
   message(STATUS "tests/scripts: /usr/bin/python3 not found; the plot-script tests are left out")
   return()
 endif()
@@ -22,7 +21,7 @@ foreach(_case
   list(GET _f 1 _mode)
   list(GET _f 2 _script)
   add_test(NAME ${_name}
-    COMMAND ${TVA_PLOTS_PYTHON} ${_check} --mode ${_mode}
+    COMMAND ${TVA_PYTHON3} ${_check} --mode ${_mode}
             --script ${CMAKE_SOURCE_DIR}/scripts/${_script} --fixtures ${_fixtures})
   set_tests_properties(${_name} PROPERTIES LABELS scripts SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()

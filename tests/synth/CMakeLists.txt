@@ -4,20 +4,19 @@
 if(NOT TVA_BUILD_RTL)
   return()
 endif()
-find_program(TVA_SYNTH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT TVA_SYNTH_PYTHON)
+if(NOT TVA_PYTHON3)
   message(STATUS "tests/synth: python3 not found; the synthesis-script tests are skipped")
   return()
 endif()
 add_test(NAME synth_scripts
-  COMMAND ${TVA_SYNTH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_synth_scripts.py
+  COMMAND ${TVA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_synth_scripts.py
           --repo ${CMAKE_SOURCE_DIR} --gen ${TVA_RTL_GEN_DIR})
 set_tests_properties(synth_scripts PROPERTIES LABELS synth TIMEOUT 120)
 # A word-length variant (scripts/synth/synth_variant.py): its generator, package and source list,
 # elaborated by Yosys (the full synthesis is the main job's, run.sh --full).
 if(TVA_YOSYS_EXE)
   add_test(NAME synth_variant_elaborates
-    COMMAND ${TVA_SYNTH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_synth_variant.py
+    COMMAND ${TVA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_synth_variant.py
             --repo ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
   set_tests_properties(synth_variant_elaborates PROPERTIES LABELS synth TIMEOUT 300)
 endif()

@@ -14,10 +14,9 @@ if(TARGET tva_pty_serve)
 endif()
 # tva_wordlength_sweep one configuration per process (--slip-frac --coef-width --json) on 150
 # requests recorded with tva_sim, and tb/bench/merge_sweep_runs.py on the runs (sweep_merge_test.py).
-find_program(TVA_SWEEP_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(TARGET tva_wordlength_sweep AND TARGET tva_sim AND TVA_SWEEP_PYTHON)
+if(TARGET tva_wordlength_sweep AND TARGET tva_sim AND TVA_PYTHON3)
   add_test(NAME tb_wordlength_sweep_merge
-    COMMAND ${TVA_SWEEP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_merge_test.py
+    COMMAND ${TVA_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_merge_test.py
             --build ${PROJECT_BINARY_DIR} --src ${PROJECT_SOURCE_DIR})
   set_tests_properties(tb_wordlength_sweep_merge PROPERTIES LABELS sweep TIMEOUT 120)
 endif()
